@@ -1,6 +1,6 @@
 // adem bench: run time against error. For a reference scene, a matrix of engine settings (time-step fraction,
-// sleep thresholds, analytic flight and sleeping on/off, neighbour skin) is run over a few seeds, in-process and
-// one run at a time, and compared with a converged full reference: sleeping off, analytic flight off and a
+// sleep thresholds, analytic flight and sleeping on/off, neighbour skin) is run over many seeds, in-process with
+// `--jobs` runs side by side (each in its own thread, timed by that thread's CPU clock), and compared with a converged full reference: sleeping off, analytic flight off and a
 // smaller time-step fraction, so that every released particle is integrated at every step.
 //
 // Error against the reference. A skip run and the full run of the same seed diverge chaotically after the first
@@ -15,8 +15,8 @@
 // the fits' own standard errors.
 //
 // Pareto front: a setting dominates another if it is no slower and has no larger error score, and is strictly
-// better in one of them. "Slower" is the mean CPU time of the run (one core, in-process): on a shared machine it
-// is not inflated by other jobs as the wall time is (both are reported). The error score is max(|Δφ|/0.005,
+// better in one of them. "Slower" is the mean CPU time of the run (the CPU clock of the thread that ran it): on a
+// shared machine it is not inflated by other jobs as the wall time is (both are reported). The error score is max(|Δφ|/0.005,
 // |ΔZ|/0.05): the errors in units of the accuracy goals of the bench (below 1 = within both). The reference itself
 // defines the error and is not a candidate.
 #include <sys/resource.h>
@@ -28,9 +28,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -66,6 +68,7 @@ bool has_stiffness_key() {
 struct BenchOptions {
   bool quick = false;
   int seeds = -1;  // -1 = the matrix's default
+  int jobs = 2;    // runs side by side (threads)
   std::string matrix = "settings";
   std::vector<std::string> sets;
   std::string out;
@@ -130,10 +133,10 @@ RunResult run_from_json(const json& j) {
   return r;
 }
 
-// CPU time of this process [s].
+// CPU time of the calling thread [s] (each run has a thread of its own).
 double cpu_seconds() {
   timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
@@ -170,6 +173,21 @@ RunResult run_one(const scene::SceneConfig& base, const std::vector<std::string>
     r.tangential = forces.tangential.values;
   }
   return r;
+}
+
+// Runs fn(k) for k in `items`, at most `jobs` at a time, each in its own thread; results in the order of items.
+template <class Fn>
+std::vector<RunResult> run_parallel(const std::vector<int>& items, int jobs, Fn fn) {
+  std::vector<RunResult> out(items.size());
+  std::size_t next = 0;
+  while (next < items.size()) {
+    std::vector<std::future<RunResult>> batch;
+    const std::size_t first = next;
+    for (; next < items.size() && next - first < static_cast<std::size_t>(jobs); ++next)
+      batch.push_back(std::async(std::launch::async, fn, items[next]));
+    for (std::size_t b = 0; b < batch.size(); ++b) out[first + b] = batch[b].get();
+  }
+  return out;
 }
 
 struct Stat {
@@ -250,9 +268,11 @@ struct Matrix {
   bool case_a = true;  // also run the paper's case a once (skip factor at N = 1000)
 };
 
-// Time-step fraction of the reference: a quarter of the default's (half in the quick matrix). The dt convergence of φ
-// and Z is part of the table (rows dt×0.5 and full); the reference is the smallest step the bench can afford to
-// integrate fully.
+// Time-step fraction of the reference: half the default's. Its convergence is part of the table (the `full` row,
+// sleep and flight off at the default step, against it; docs/benchmarks.md also compares it with a quarter step).
+// Seeds: a skip run and the reference diverge chaotically, so the error of a setting is a difference of ensemble
+// means whose standard error is ~0.15/sqrt(n) in Z and ~0.015/sqrt(n) in phi for this 50-particle scene; 64 seeds
+// resolve the goals (0.05, 0.005) to about half of themselves.
 Matrix settings_matrix(bool quick) {
   Matrix m;
   const scene::SceneConfig defaults;
@@ -273,8 +293,8 @@ Matrix settings_matrix(bool quick) {
   m.scene = {"deposition.count=" + std::to_string(quick ? 24 : 50), "deposition.box_length=" + num(10.0 * r),
              "deposition.release_height=" + num(4.0 * r)};
   m.reference = {"run.sleep=false", "run.analytic_flight=false",
-                 "run.time_step_fraction=" + num((quick ? 0.5 : 0.25) * f0)};
-  m.seeds = quick ? 2 : 6;
+                 "run.time_step_fraction=" + num(0.5 * f0)};
+  m.seeds = quick ? 2 : 64;
   m.case_a = !quick;
   m.settings.push_back({"default", "sleep + analytic flight, dt fraction " + num(f0), {}, true});
   m.settings.push_back({"full",
@@ -362,8 +382,9 @@ void run_bench(const BenchOptions& o) {
   if (o.out.empty()) throw InputError("out", "is required (the output directory)");
   if (o.matrix != "settings")
     throw InputError("matrix", "unknown matrix '" + o.matrix + "' (allowed: settings; scaling is bench/scaling.sh)");
-  if (o.seeds != -1 && (o.seeds < 1 || o.seeds > 100))
-    throw InputError("seeds", "must be in [1, 100], got " + std::to_string(o.seeds));
+  if (o.seeds != -1 && (o.seeds < 1 || o.seeds > 200))
+    throw InputError("seeds", "must be in [1, 200], got " + std::to_string(o.seeds));
+  if (o.jobs < 1 || o.jobs > 64) throw InputError("jobs", "must be in [1, 64], got " + std::to_string(o.jobs));
   Matrix m = settings_matrix(o.quick);
   if (o.seeds > 0) m.seeds = o.seeds;
 
@@ -387,38 +408,52 @@ void run_bench(const BenchOptions& o) {
   }
   const fs::path dir = o.out;
   fs::create_directories(dir);
+  std::mutex say_mutex;  // progress lines come from the worker threads
   auto say = [&](const std::string& line) {
-    if (!o.quiet) std::fprintf(stderr, "%s\n", line.c_str());
+    if (o.quiet) return;
+    const std::lock_guard<std::mutex> lock(say_mutex);
+    std::fprintf(stderr, "%s\n", line.c_str());
   };
 
-  // The reference, cached per seed under DIR/reference/, keyed by its resolved configuration.
-  std::vector<RunResult> ref;
-  for (int k = 1; k <= m.seeds; ++k) {
+  // The reference, cached per seed under DIR/reference/, keyed by its resolved configuration; the missing seeds
+  // are run `jobs` at a time.
+  std::vector<RunResult> ref(static_cast<std::size_t>(m.seeds));
+  std::vector<int> missing;
+  auto identity_of = [&](int k) {
     scene::SceneConfig c = base;
     for (const auto& s : m.reference) scene::apply_override(c, s);
     c.run.seed = k;
     scene::resolve(c);
-    const json identity = scene::to_json(c);
-    const fs::path cache = dir / "reference" / ("seed-" + std::to_string(k) + ".json");
+    return scene::to_json(c);
+  };
+  auto cache_of = [&](int k) { return dir / "reference" / ("seed-" + std::to_string(k) + ".json"); };
+  for (int k = 1; k <= m.seeds; ++k) {
+    const fs::path cache = cache_of(k);
+    bool cached = false;
     if (fs::exists(cache)) {
       std::ifstream in(cache);
       json j;
       try {
         in >> j;
-        if (j.at("config") == identity) {
-          ref.push_back(run_from_json(j.at("run")));
+        if (j.at("config") == identity_of(k)) {
+          ref[static_cast<std::size_t>(k - 1)] = run_from_json(j.at("run"));
           say("  reference seed " + std::to_string(k) + ": cached (" + cache.string() + ")");
-          continue;
+          cached = true;
         }
       } catch (const std::exception&) {
         // an unreadable cache is recomputed
       }
     }
-    ref.push_back(run_one(base, m.reference, k));
-    io::write_text_atomically(cache, json{{"config", identity}, {"run", to_json(ref.back())}}.dump() + "\n");
-    say("  reference seed " + std::to_string(k) + ": " + fmt("%.1f", ref.back().wall) + " s (cpu " +
-        fmt("%.1f", ref.back().cpu) + " s)");
+    if (!cached) missing.push_back(k);
   }
+  const std::vector<RunResult> computed = run_parallel(missing, o.jobs, [&](int k) {
+    RunResult r = run_one(base, m.reference, k);
+    io::write_text_atomically(cache_of(k), json{{"config", identity_of(k)}, {"run", to_json(r)}}.dump() + "\n");
+    say("  reference seed " + std::to_string(k) + ": " + fmt("%.1f", r.wall) + " s (cpu " + fmt("%.1f", r.cpu) +
+        " s)");
+    return r;
+  });
+  for (std::size_t i = 0; i < missing.size(); ++i) ref[static_cast<std::size_t>(missing[i] - 1)] = computed[i];
 
   // The settings.
   struct Row {
@@ -426,14 +461,17 @@ void run_bench(const BenchOptions& o) {
     std::vector<RunResult> runs;
     json summary;
   };
+  std::vector<int> seeds;
+  for (int k = 1; k <= m.seeds; ++k) seeds.push_back(k);
   std::vector<Row> rows;
   for (const auto& st : m.settings) {
     Row row{&st, {}, {}};
-    for (int k = 1; k <= m.seeds; ++k) {
-      row.runs.push_back(run_one(base, st.sets, k));
-      say("  " + st.name + " seed " + std::to_string(k) + ": " + fmt("%.2f", row.runs.back().wall) + " s (cpu " +
-          fmt("%.2f", row.runs.back().cpu) + " s)");
-    }
+    row.runs = run_parallel(seeds, o.jobs, [&](int k) {
+      RunResult r = run_one(base, st.sets, k);
+      say("  " + st.name + " seed " + std::to_string(k) + ": " + fmt("%.2f", r.wall) + " s (cpu " +
+          fmt("%.2f", r.cpu) + " s)");
+      return r;
+    });
     rows.push_back(std::move(row));
   }
 
@@ -612,7 +650,8 @@ void register_bench(CLI::App& app) {
   CLI::App* c =
       app.add_subcommand("bench", "Run time against error: a matrix of engine settings vs a full reference");
   c->add_flag("--quick", o->quick, "A tiny scene, 2 seeds, 7 settings (about a minute)");
-  c->add_option("--seeds", o->seeds, "Seeds 1..N per setting (default 6; quick 2)");
+  c->add_option("--seeds", o->seeds, "Seeds 1..N per setting (default 64; quick 2)");
+  c->add_option("--jobs", o->jobs, "Runs side by side, one thread each (default 2)");
   c->add_option("--matrix", o->matrix, "Matrix: settings (the scaling study is bench/scaling.sh)");
   c->add_option("--set", o->sets, "Override a key of the bench scene: --set deposition.count=60 (repeatable)");
   c->add_option("--out", o->out, "Output directory: bench.json, bench.md, reference/ (cached reference runs)");

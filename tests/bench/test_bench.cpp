@@ -35,6 +35,7 @@ TEST_CASE("adem bench refuses bad input and writes nothing", "[bench]") {
   fs::remove_all(dir);
   CHECK(run("bench --quick --matrix nonsense --out " + dir.string()) != 0);
   CHECK(run("bench --quick --seeds 0 --out " + dir.string()) != 0);
+  CHECK(run("bench --quick --jobs 0 --out " + dir.string()) != 0);
   CHECK(run("bench --quick --set run.time_step_fraction=0.9 --out " + dir.string()) != 0);
   CHECK_FALSE(fs::exists(dir));
 }
