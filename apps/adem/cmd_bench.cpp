@@ -45,7 +45,9 @@
 #include "commands.hpp"
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
+#include "dem/contact/scaling.hpp"
 #include "dem/scene/deposition.hpp"
+#include "dem/twobody/experiments.hpp"
 #include "deposit_summary.hpp"
 
 namespace adem::cli {
@@ -188,6 +190,34 @@ std::vector<RunResult> run_parallel(const std::vector<int>& items, int jobs, Fn 
     for (std::size_t b = 0; b < batch.size(); ++b) out[first + b] = batch[b].get();
   }
   return out;
+}
+
+// What the bench scene cannot see: at U0 = 0.5 m/s every impact of case a sticks, so the time step's error on
+// rebounding collisions (Ad < 1) never reaches φ or Z. The collision error of a setting is the largest change of
+// the head-on sphere–sphere restitution over impact speeds of the paper's range that rebound (2–10 m/s), with the
+// setting's material (after the reduced-stiffness rule) and time-step fraction, against the unreduced material at
+// a fraction of 0.0025 (converged to 1e-4). Reported beside the packing errors, not part of the error score.
+constexpr double collision_speeds[] = {2.0, 3.0, 5.0, 10.0};
+json collision_error(const scene::SceneConfig& c) {
+  auto setup = [&](const contact::Material& m, double fraction) {
+    twobody::PairSetup s;
+    s.model = c.material.work_of_adhesion > 0.0 ? c.normal_model() : contact::NormalModel::hertz;
+    s.material = m;
+    s.sphere_i = s.sphere_j = c.particle;
+    s.time_step_fraction = fraction;
+    return s;
+  };
+  const twobody::PairSetup run = setup(contact::reduce_stiffness(c.material, c.run.stiffness_reduction),
+                                       c.run.time_step_fraction);
+  const twobody::PairSetup converged = setup(c.material, 0.0025);
+  json per_speed = json::array();
+  double worst = 0.0;
+  for (double v : collision_speeds) {
+    const double e = twobody::collide(run, v).restitution, e0 = twobody::collide(converged, v).restitution;
+    per_speed.push_back({{"speed", v}, {"restitution", e}, {"converged", e0}});
+    worst = std::max(worst, std::abs(e - e0));
+  }
+  return {{"max_abs_delta_restitution", worst}, {"speeds", per_speed}};
 }
 
 struct Stat {
@@ -510,7 +540,13 @@ void run_bench(const BenchOptions& o) {
     s["runs"] = per_seed;
     return s;
   };
-  for (auto& row : rows) row.summary = summarise(row.runs);
+  for (auto& row : rows) {
+    row.summary = summarise(row.runs);
+    scene::SceneConfig c = base;
+    for (const auto& st : row.setting->sets) scene::apply_override(c, st);
+    scene::resolve(c);
+    row.summary["collision_error"] = collision_error(c);
+  }
   const json ref_summary = summarise(ref);
 
   // Pareto front in (mean CPU time, error score).
@@ -596,8 +632,8 @@ void run_bench(const BenchOptions& o) {
   std::ostringstream md;
   md << "| setting | cpu s | wall s | steps | integrated | skipped | skip × | φ | Δφ ± se [paired se] | Z | ΔZ ± se "
         "[paired se] | Δ var Z | Δθ_n | "
-        "Δβ_n | Pareto | default |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "Δβ_n | Δe (2–10 m/s) | Pareto | default |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto line = [&](const std::string& name, const json& s, bool is_ref) {
     const auto& ph = s["volume_fraction"];
     const auto& zz = s["coordination_number"];
@@ -616,7 +652,10 @@ void run_bench(const BenchOptions& o) {
        << fmt("%.3f", zz["delta_standard_error"].get<double>()) << " ["
        << fmt("%.3f", zz["paired_standard_error"].get<double>()) << "] | "
        << fmt("%+.3f", s["coordination_variance"]["delta"].get<double>()) << " | " << tail("theta") << " | "
-       << tail("beta") << " | " << (is_ref ? "ref" : (s["pareto"].get<bool>() ? "**P**" : "")) << " | "
+       << tail("beta") << " | "
+       << (s.contains("collision_error") ? fmt("%.4f", s["collision_error"]["max_abs_delta_restitution"].get<double>())
+                                         : std::string("-"))
+       << " | " << (is_ref ? "ref" : (s["pareto"].get<bool>() ? "**P**" : "")) << " | "
        << (s.value("default", false) ? "**D**" : "") << " |\n";
   };
   line("reference", out["reference"], true);
