@@ -235,15 +235,22 @@ void Deposition::schedule_flight(std::uint32_t i) {
     tau = std::max(tau_top, tau_gap);
   }
   // Other flights: gravity cancels between two flights, so their separation d(t) = d0 + Δv·t is a straight line;
-  // the flight ends when |d| could reach r_i + r_k + skin while they approach (exact). Separating flights never
-  // meet, however close they are.
+  // the flight ends when |d| could reach r_i + r_k + skin while they approach (exact for the nearest image d0).
+  // The box is periodic: the line also passes the other images of k, at d0 + (mL, nL, 0). Each of them is at
+  // least L - |d0_xy| away in the plane (|(mL, nL)| >= L), so none can come within reach before the horizon
+  // (L - |d0_xy| - D)/|Δv_xy|. Beyond it the flight is not landed but rescheduled (flight_recheck): a long
+  // rebound among other rebounds crosses the box many times.
+  double horizon = inf;
   for (std::uint32_t k : flying_) {
     if (k == i) continue;
     const Vec3 d0 = min_image(flight_position(k, time_) - x);
     const Vec3 dv = flight_velocity(k, time_) - v;
     const double D = ri + p_.radius[k] + skin_;
+    const double dv_xy = std::hypot(dv.x(), dv.y());
+    if (dv_xy > 0.0)
+      horizon = std::min(horizon, std::max(0.0, (L_ - std::hypot(d0.x(), d0.y()) - D) / dv_xy));
     const double a = dv.squaredNorm(), b = 2.0 * d0.dot(dv), c = d0.squaredNorm() - D * D;
-    if (b >= 0.0 || a == 0.0) continue;  // separating or relatively at rest
+    if (b >= 0.0 || a == 0.0) continue;  // separating from the nearest image, or relatively at rest
     if (c <= 0.0) {
       tau = 0.0;
       continue;
@@ -252,7 +259,18 @@ void Deposition::schedule_flight(std::uint32_t i) {
     if (disc < 0.0) continue;  // passes by
     tau = std::min(tau, (-b - std::sqrt(disc)) / (2.0 * a));
   }
-  p_.flight_wake[i] = time_ + tau;
+  p_.flight_recheck[i] = horizon < tau && horizon > 0.0;
+  p_.flight_wake[i] = time_ + std::min(tau, horizon);
+}
+
+// A flight whose wake time has come: land it, unless only the periodic-image horizon was due and a fresh schedule
+// finds nothing within reach.
+void Deposition::flight_due(std::uint32_t i) {
+  if (p_.flight_recheck[i]) {
+    schedule_flight(i);
+    if (p_.flight_wake[i] > time_) return;
+  }
+  land(i);
 }
 
 // Distance from a sphere of radius r_i at x to the surface of the nearest particle or the floor (a lower bound
@@ -363,7 +381,7 @@ bool Deposition::run(const std::function<void(const Progress&)>& progress,
       for (std::uint32_t i : flying_)
         if (p_.flight_wake[i] <= time_) due.push_back(i);
       std::sort(due.begin(), due.end());
-      for (std::uint32_t i : due) land(i);
+      for (std::uint32_t i : due) flight_due(i);
       if (active_.empty()) continue;
     }
     step();
@@ -636,7 +654,7 @@ void Deposition::step() {
     for (std::uint32_t i : flying_)
       if (p_.flight_wake[i] <= time_) due.push_back(i);
     std::sort(due.begin(), due.end());
-    for (std::uint32_t i : due) land(i);
+    for (std::uint32_t i : due) flight_due(i);
   }
 }
 
@@ -891,6 +909,7 @@ void Deposition::load(const std::filesystem::path& file) {
   get_vec(in, damping_);
   if (!in || p_.x.size() != p_.radius.size()) throw InputError("resume", "the checkpoint " + file.string() + " is truncated");
   p_.flight_wake.assign(p_.size(), 0.0);
+  p_.flight_recheck.assign(p_.size(), 0);
   p_.x_at_build = p_.x;
   rebuild_all();
 }

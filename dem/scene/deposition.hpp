@@ -110,6 +110,7 @@ class Deposition {
   bool quiescent() const;
   void schedule_flight(std::uint32_t i);
   void start_flight(std::uint32_t i);
+  void flight_due(std::uint32_t i);
   void land(std::uint32_t i);
   void maybe_take_off(std::uint32_t i);
   double packing_top(std::int64_t except) const;

@@ -9,3 +9,6 @@ if(ADEM_STRESS_LONG)
   adem_test(test_stress_long stress-long adem_dem adem_analysis SOURCES test_stress.cpp)
   target_compile_definitions(test_stress_long PRIVATE ADEM_STRESS_LONG)
 endif()
+add_test(NAME stress_periodic_flights
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_periodic_flights.sh $<TARGET_FILE:adem> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(stress_periodic_flights PROPERTIES LABELS stress TIMEOUT 900)

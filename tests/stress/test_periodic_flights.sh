@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Rebounding flights across periodic images (regression). At Ad = 0.1 particles rebound for seconds and cross the
+# 10 r_p box many times in flight; a flight was once checked only against the nearest image of another flight,
+# so two flights could pass through each other and land overlapping: this scene stopped with "numerical failure:
+# overlap 0.606 r_p between particles 7 and 10 at t = 9.45 s", 16 s of CPU after the checkpoint in data/. Since the
+# periodic-image horizon (Deposition::schedule_flight) the run from that checkpoint comes to rest (~3 min of CPU).
+# The checkpoint belongs to data/rebounds-ad0.1.toml; a change of the scene keys or the checkpoint format makes
+# --resume refuse it: regenerate with
+#   adem deposit --config data/rebounds-ad0.1.toml --out DIR   (then copy DIR/checkpoint.bin; ~4 min)
+# Usage: test_periodic_flights.sh path/to/adem path/to/data
+set -u
+adem="$1"
+data="$2"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "0 passed, 1 failed"; echo "FAIL: $1"; exit 1; }
+mkdir -p "$work/out"
+cp "$data/rebounds-ad0.1.ckp" "$work/out/checkpoint.bin"
+"$adem" deposit --config "$data/rebounds-ad0.1.toml" --resume --out "$work/out" --quiet 2>"$work/err" ||
+  fail "$(cat "$work/err")"
+grep -q '"converged": *true' "$work/out/summary.json" || fail "the packing did not come to rest"
+echo "1 passed, 0 failed"
