@@ -697,10 +697,7 @@ EnergyBudget Deposition::energy() const {
     s.stored_rolling += e.rolling;
     s.stored_twisting += e.twisting;
   };
-  std::vector<std::uint64_t> keys;  // canonical order: the same sums after a resume
-  keys.reserve(contacts_.pairs.size());
-  for (const auto& [key, rec] : contacts_.pairs) keys.push_back(key);
-  std::sort(keys.begin(), keys.end());
+  const std::vector<std::uint64_t> keys = sorted_pair_keys();  // canonical order: the same sums after a resume
   std::visit(
       [&](const auto& law) {
         for (std::uint32_t i = 0; i < p_.size(); ++i) {
@@ -748,12 +745,19 @@ double Deposition::kinetic_energy() const {
   return e;
 }
 
-std::vector<OutputContact> Deposition::contacts() const {
-  std::vector<OutputContact> out;
+// The keys of the pair-contact table in ascending order: the hash table's iteration order is not canonical, and
+// sums, outputs and checkpoints must not depend on it.
+std::vector<std::uint64_t> Deposition::sorted_pair_keys() const {
   std::vector<std::uint64_t> keys;
   keys.reserve(contacts_.pairs.size());
   for (const auto& [key, rec] : contacts_.pairs) keys.push_back(key);
   std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+std::vector<OutputContact> Deposition::contacts() const {
+  std::vector<OutputContact> out;
+  const std::vector<std::uint64_t> keys = sorted_pair_keys();
   std::visit(
       [&](const auto& law) {
         for (std::uint32_t i = 0; i < p_.size(); ++i) {
@@ -857,9 +861,7 @@ void Deposition::save(const std::filesystem::path& file) const {
     put_vec(o, p_.flight_t0);
     put_vec(o, p_.quiet_time);
     put_vec(o, p_.sleep_epoch);
-    std::vector<std::uint64_t> keys;
-    for (const auto& [key, rec] : contacts_.pairs) keys.push_back(key);
-    std::sort(keys.begin(), keys.end());
+    const std::vector<std::uint64_t> keys = sorted_pair_keys();
     put(o, static_cast<std::uint64_t>(keys.size()));
     for (auto key : keys) {
       put(o, key);

@@ -104,6 +104,7 @@ class Deposition {
   void load(const std::filesystem::path& file);
 
  private:
+  std::vector<std::uint64_t> sorted_pair_keys() const;
   // protocol
   void release_next();
   void rebuild_all();  // canonical: grid, lists, flight schedules from the primary state
