@@ -13,7 +13,7 @@ option(ADEM_TESTS     "Build the Catch2 test suite" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ProjectOptions)   # adem_options / adem_warnings INTERFACE targets
 include(Dependencies)     # find_package of the Debian packages
-include(GitRevision)      # ADEM_GIT_REVISION for output provenance
+include(GitRevision)      # adem_stamp_revision: the git revision in every output (provenance)
 
 # One library per module: adem_dem, adem_equilibrium, adem_analysis, adem_validation (in dependency order).
 foreach(module dem equilibrium analysis validation)
