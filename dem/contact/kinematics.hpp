@@ -9,6 +9,15 @@
 //   v_slip = v_c - (v_c·n) n                               sliding velocity (tangent plane)
 //   Ω_rel  = Ω_i - Ω_j                                      rolling and twisting rates derive from it
 // A plane is body j with zero velocity and spin; n is then minus the plane's outward normal.
+//
+// Two approach rates. Velocity Verlet evaluates the force at x_(n+1) with the half-step velocity v_(n+1/2), and
+// δ_(n+1) - δ_n = δ̇·dt holds for that velocity: the springs, the energy bookkeeping and the spring increments
+// use `delta_rate`. The normal dashpot F_nd = η_N·δ̇ should see the rate at t_(n+1) itself; fed the half-step
+// rate it lags by dt/2 and the restitution error is first order in dt (sphere-sphere at 3 m/s, case a material:
+// -2.5 % at the default fraction 0.02). `damping_rate` is the end-of-step rate predicted with the last
+// acceleration, v_(n+1/2) + a_n·dt/2 = v_(n+1) + O(dt²) (the predictor of Groot & Warren's modified velocity
+// Verlet, J. Chem. Phys. 107, 4423 (1997), with λ = 1); the caller adds that prediction (add_predicted_rate),
+// otherwise it equals delta_rate. The tangential, rolling and twisting dashpots keep the half-step velocity.
 #include "dem/common/vec3.hpp"
 
 namespace adem::contact {
@@ -17,6 +26,7 @@ struct Kinematics {
   Vec3 n = Vec3::Zero();
   double delta = 0.0;
   double delta_rate = 0.0;
+  double damping_rate = 0.0;
   Vec3 v_slip = Vec3::Zero();
   Vec3 omega_rel = Vec3::Zero();
   double lever_i = 0.0;
@@ -32,7 +42,7 @@ inline Kinematics sphere_sphere(const Vec3& d, double distance, const Vec3& v_i,
   k.lever_i = r_i - 0.5 * k.delta;
   k.lever_j = r_j - 0.5 * k.delta;
   const Vec3 dv = v_i - v_j;
-  k.delta_rate = dv.dot(k.n);
+  k.delta_rate = k.damping_rate = dv.dot(k.n);
   const Vec3 vc = dv + (k.lever_i * w_i + k.lever_j * w_j).cross(k.n);
   k.v_slip = vc - vc.dot(k.n) * k.n;
   k.omega_rel = w_i - w_j;
@@ -47,11 +57,17 @@ inline Kinematics sphere_plane(double height, const Vec3& up, const Vec3& v_i, c
   k.delta = r_i - height;
   k.lever_i = r_i - 0.5 * k.delta;
   k.lever_j = 0.0;
-  k.delta_rate = v_i.dot(k.n);
+  k.delta_rate = k.damping_rate = v_i.dot(k.n);
   const Vec3 vc = v_i + (k.lever_i * w_i).cross(k.n);
   k.v_slip = vc - vc.dot(k.n) * k.n;
   k.omega_rel = w_i;
   return k;
+}
+
+// The velocity change of the second half kick still to come, predicted from the last forces: kick_i = F_i·dt/(2m_i)
+// of body i (zero for a body that does not move), likewise for j (zero for a plane).
+inline void add_predicted_rate(Kinematics& k, const Vec3& kick_i, const Vec3& kick_j) {
+  k.damping_rate += (kick_i - kick_j).dot(k.n);
 }
 
 }  // namespace adem::contact

@@ -91,7 +91,7 @@ struct ContactLaw {
     // 2. dashpot
     const double K_N = 4.0 / 3.0 * pc.E * nr.a;
     const double eta_N = damping::normal_coefficient(pc.alpha, pc.m_eff, K_N);
-    out.normal_damping_force = eta_N * k.delta_rate;
+    out.normal_damping_force = eta_N * k.damping_rate;  // kinematics.hpp: the end-of-step rate
     out.normal_force = nr.F_ne + out.normal_damping_force;
 
     // 3.–4. sliding

@@ -105,6 +105,7 @@ Deposition::Deposition(const SceneConfig& cfg) : cfg_(cfg) {
   }
   contacts_.floor.assign(n, core::ContactRecord{});
   contact_count_.assign(n, 0);
+  kick_ahead_.assign(n, Vec3::Zero());
   energy_on_ = cfg_.run.energy_budget;
   if (energy_on_) damping_.assign(n, DampingLoad{});
   rng_.seed(static_cast<std::uint64_t>(cfg_.run.seed));
@@ -435,7 +436,9 @@ void Deposition::wake(std::uint32_t i) {
 }
 
 void Deposition::compute_forces() {
+  const double half_dt = 0.5 * dt_;
   for (std::uint32_t i : active_) {
+    kick_ahead_[i] = p_.f[i] * (half_dt * p_.inv_mass[i]);  // the last forces (a sleeping j does not move: zero below)
     p_.f[i] = p_.mass[i] * g_vec;
     p_.t[i] = Vec3::Zero();
     contact_count_[i] = 0;
@@ -474,8 +477,10 @@ void Deposition::compute_forces() {
           const double touch = p_.radius[i] + p_.radius[j];
           if (!e.rec && dist2 >= touch * touch) continue;  // apart and no neck: nothing to evaluate
           const double dist = std::sqrt(dist2);
-          const contact::Kinematics k =
+          const bool j_active = p_.state[j] == State::active;
+          contact::Kinematics k =
               contact::sphere_sphere(d, dist, p_.v[i], p_.v[j], p_.w[i], p_.w[j], p_.radius[i], p_.radius[j]);
+          contact::add_predicted_rate(k, kick_ahead_[i], j_active ? kick_ahead_[j] : Vec3::Zero());
           if (k.delta > max_overlap)
             throw NumericalError("overlap " + check::format_value(k.delta / cfg_.particle.radius) +
                                  " r_p between particles " + std::to_string(i) + " and " + std::to_string(j) +
@@ -484,7 +489,6 @@ void Deposition::compute_forces() {
           contact::ContactHistory h = e.rec ? e.rec->history : contact::ContactHistory{};
           const contact::ContactForces cf = law.evaluate(pp_, k, h, dt_);
           ++stats_.contact_evaluations;
-          const bool j_active = p_.state[j] == State::active;
           if (!cf.in_contact) {
             if (e.rec) {  // broken
               if (energy_on_) book_break(law.break_loss(pp_, k, e.rec->history, dt_));
@@ -542,7 +546,8 @@ void Deposition::compute_forces() {
           core::ContactRecord& rec = contacts_.floor[i];
           const double r = p_.radius[i];
           if (!rec.history.in_contact && p_.x[i].z() >= r) continue;
-          const contact::Kinematics k = contact::sphere_plane(p_.x[i].z(), up, p_.v[i], p_.w[i], r);
+          contact::Kinematics k = contact::sphere_plane(p_.x[i].z(), up, p_.v[i], p_.w[i], r);
+          contact::add_predicted_rate(k, kick_ahead_[i], Vec3::Zero());
           if (k.delta > max_overlap)
             throw NumericalError("overlap " + check::format_value(k.delta / r) + " r_p between particle " +
                                  std::to_string(i) + " and the floor at t = " + check::format_value(time_) +

@@ -176,6 +176,7 @@ class Deposition {
   bool lists_dirty_ = true;
   std::vector<std::uint32_t> to_wake_;
   std::vector<std::uint32_t> contact_count_;  // contacts of each active particle in the last force evaluation
+  std::vector<Vec3> kick_ahead_;  // F·dt/(2m) of the last forces: the dashpots' end-of-step velocity (kinematics.hpp)
   double top_sleeping_ = 0.0;                 // highest top (z + r) of a sleeping particle
 };
 

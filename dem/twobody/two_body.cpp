@@ -33,8 +33,17 @@ contact::Kinematics TwoBody::kinematics() const {
   return contact::sphere_sphere(d, d.norm(), i.v, j.v, i.w, j.w, i.radius, j.radius);
 }
 
-void TwoBody::evaluate(double dt) {
-  const contact::Kinematics k = kinematics();
+// half_dt_ahead > 0: the normal dashpot gets the rate after the coming half kick, predicted with the current
+// forces cf_ (and the external ones) over that half step.
+void TwoBody::evaluate(double dt, double half_dt_ahead) {
+  contact::Kinematics k = kinematics();
+  if (half_dt_ahead > 0.0) {
+    auto kick = [&](const Body& b, const Vec3& f) -> Vec3 {
+      if (b.fixed || b.lock_translation) return Vec3::Zero();
+      return (f + b.force_ext) * (half_dt_ahead / b.mass);
+    };
+    contact::add_predicted_rate(k, kick(b_[0], cf_.force_i), plane_ ? Vec3::Zero() : kick(b_[1], -cf_.force_i));
+  }
   cf_ = std::visit([&](const auto& law) { return law.evaluate(pc_, k, hist_, dt); }, law_);
 }
 
@@ -58,7 +67,7 @@ void TwoBody::step(double dt) {
   // A fixed body is not kicked but drifts with its prescribed velocity (kinematic driving).
   for (Body& b : b_)
     if (!b.lock_translation) b.x += b.v * dt;
-  evaluate(dt);
+  evaluate(dt, h);
   half_kick(b_[0], cf_.force_i, cf_.torque_i, h);
   if (!plane_) half_kick(b_[1], -cf_.force_i, cf_.torque_j, h);
   t_ += dt;

@@ -3,8 +3,9 @@
 // same contact composite as the deposition engine. The test bed of the contact laws: collisions, pull-off,
 // threshold and equilibrium checks (dem/twobody/experiments.hpp, validation/).
 //
-// Step (velocity Verlet, forces evaluated with the half-step velocities as in LAMMPS's nve/sphere):
-//   v ← v + (F/m)·dt/2,  Ω ← Ω + (T/I)·dt/2,  x ← x + v·dt,  F, T ← contact(x, v, Ω) + external,
+// Step (velocity Verlet, forces evaluated with the half-step velocities as in LAMMPS's nve/sphere, except the
+// normal dashpot, which sees the end-of-step rate predicted with the last forces: contact/kinematics.hpp):
+//   v ← v + (F/m)·dt/2,  Ω ← Ω + (T/I)·dt/2,  x ← x + v·dt,  F, T ← contact(x, v, Ω; v + (F/m)·dt/2) + external,
 //   v ← v + (F/m)·dt/2,  Ω ← Ω + (T/I)·dt/2.
 // A body can be fixed (no forces act on it; it drifts with its own, prescribed velocity: kinematic driving),
 // or have its translation or rotation locked.
@@ -58,7 +59,7 @@ class TwoBody {
   double stored_normal_energy() const;
 
  private:
-  void evaluate(double dt);
+  void evaluate(double dt, double half_dt_ahead = 0.0);
 
   contact::AnyContactLaw law_;
   contact::PairConstants pc_;

@@ -67,9 +67,9 @@ TEST_CASE("the dashpot resists approach and separation", "[model][damping]") {
   ContactHistory h;
   Kinematics k = at_overlap(pc.delta_C);
   const double F_el = law.evaluate(pc, k, h, 0.0).normal_force;
-  k.delta_rate = 0.1;  // approaching
+  k.delta_rate = k.damping_rate = 0.1;  // approaching
   CHECK(law.evaluate(pc, k, h, 0.0).normal_force > F_el);
-  k.delta_rate = -0.1;  // separating
+  k.delta_rate = k.damping_rate = -0.1;  // separating
   CHECK(law.evaluate(pc, k, h, 0.0).normal_force < F_el);
 }
 

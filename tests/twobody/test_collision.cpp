@@ -80,3 +80,24 @@ TEST_CASE("case-a particles (1 um, w = 30 mJ/m2, E = 1e8 Pa, e = 0.5) stick at 0
   // non-adhesive is rate independent; adhesive restitution grows with speed towards e
   CHECK(collide(s, 3.0).restitution < fast.restitution);
 }
+
+// The normal dashpot sees the end-of-step approach rate (contact/kinematics.hpp). Fed the half-step rate of velocity
+// Verlet instead, the damped adhesive restitution has an error first order in dt: at 3 m/s, case a material, -2.8 %
+// at the time-step fraction 0.02 and -5.4 % at 0.04 (measured before the predictor); with it -0.6 % and -1.3 %.
+// The bound 1 % at 0.02 and 2 % at 0.04 fails for the half-step rate and leaves room for the O(dt) noise of the
+// snap-in and break discontinuities (±0.1 %).
+TEST_CASE("damped adhesive restitution converges in dt: within 1 % at fraction 0.02, 2 % at 0.04", "[collision][jkr]") {
+  PairSetup fine;
+  fine.time_step_fraction = 0.00125;
+  for (double v : {3.0, 5.0}) {
+    const double e0 = collide(fine, v).restitution;
+    REQUIRE(e0 > 0.2);
+    for (auto [fraction, tolerance] : {std::pair{0.02, 0.01}, std::pair{0.04, 0.02}}) {
+      PairSetup s;
+      s.time_step_fraction = fraction;
+      const double e = collide(s, v).restitution;
+      INFO("v = " << v << " m/s, fraction " << fraction << ": e = " << e << ", converged " << e0);
+      CHECK_THAT(e, WithinRel(e0, tolerance));
+    }
+  }
+}
