@@ -13,6 +13,14 @@ struct ContactHistory {
   double twisting_angle = 0.0;            // ∫ Ω_T dt [rad]
 };
 
+// The same contact seen from the other particle (i and j swapped). n → -n and v_slip → -v_slip, so the sliding
+// spring changes sign (its force -k_T·ξ_s acts on the other body); v_L = -R·Ω_rel × n and Ω_T = Ω_rel·n are
+// unchanged (both factors change sign), so the rolling spring and the twisting angle stay as they are.
+inline ContactHistory seen_from_other_side(ContactHistory h) {
+  h.sliding_spring = -h.sliding_spring;
+  return h;
+}
+
 // Keep a spring in the current tangent plane as the contact frame turns: drop its normal component and
 // restore its length (the stored displacement rotates with the contact rather than shrinking).
 inline Vec3 rotate_into_tangent_plane(const Vec3& spring, const Vec3& n) {

@@ -486,12 +486,19 @@ void Deposition::compute_forces() {
                                  " r_p between particles " + std::to_string(i) + " and " + std::to_string(j) +
                                  " at t = " + check::format_value(time_) + " s (step " +
                                  std::to_string(stats_.steps) + "): the run blew up or dt is too large");
-          contact::ContactHistory h = e.rec ? e.rec->history : contact::ContactHistory{};
+          // The table keeps a pair's history as seen from its smaller index (contacts() reads it so). A pair is
+          // listed from its larger index when that one is active and the smaller one sleeps (build_lists), and the
+          // evaluation then sees the history from the other side.
+          const bool mirrored = i > j;
+          auto as_seen = [mirrored](const contact::ContactHistory& hh) {
+            return mirrored ? contact::seen_from_other_side(hh) : hh;
+          };
+          contact::ContactHistory h = e.rec ? as_seen(e.rec->history) : contact::ContactHistory{};
           const contact::ContactForces cf = law.evaluate(pp_, k, h, dt_);
           ++stats_.contact_evaluations;
           if (!cf.in_contact) {
             if (e.rec) {  // broken
-              if (energy_on_) book_break(law.break_loss(pp_, k, e.rec->history, dt_));
+              if (energy_on_) book_break(law.break_loss(pp_, k, as_seen(e.rec->history), dt_));
               contacts_.pairs.erase(core::pair_key(i, j));
               e.rec = nullptr;
               p_.quiet_time[i] = 0.0;
@@ -500,8 +507,8 @@ void Deposition::compute_forces() {
             continue;
           }
           if (!e.rec) e.rec = &contacts_.pairs[core::pair_key(i, j)];
-          if (energy_on_) book_limits(law, pp_, k, e.rec->history, h, cf);  // (before it is overwritten)
-          e.rec->history = h;
+          if (energy_on_) book_limits(law, pp_, k, as_seen(e.rec->history), h, cf);  // (before it is overwritten)
+          e.rec->history = as_seen(h);
           ++contact_count_[i];
           p_.f[i] += cf.force_i;
           p_.t[i] += cf.torque_i;

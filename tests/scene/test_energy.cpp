@@ -35,7 +35,8 @@ TEST_CASE("energy budget: one particle on the adhesive floor, sticking and rebou
   // 1 µm sphere on the JKR floor: at 0.5 m/s it sticks (dashpot + JKR hysteresis + the springs as it settles);
   // at 5 m/s it rebounds, breaks the neck (W = U(-δ_C) booked at snap-off), flies and lands again.
   for (const char* u0 : {"0.5", "5"}) {
-    const EnergyBudget b = run_budget({"deposition.count=1", std::string("deposition.velocity=") + u0});
+    const EnergyBudget b =
+        run_budget({"deposition.count=1", std::string("deposition.velocity=") + u0, "run.time_step_fraction=0.02"});
     INFO("U0 = " << u0 << " m/s, residual " << b.relative_residual());
     CHECK(b.counters.normal_damping > 0.0);
     CHECK(b.counters.dissipated() > 0.5 * b.counters.injected);  // it ends at rest: nearly all is gone
@@ -45,7 +46,8 @@ TEST_CASE("energy budget: one particle on the adhesive floor, sticking and rebou
   }
   // The rebound breaks the floor contact: the snap-off loss is the JKR hysteresis W = 0.9355 F_C δ_C of the
   // sphere-plane pair, up to the O(dt) midpoint correction.
-  const EnergyBudget rebound = run_budget({"deposition.count=1", "deposition.velocity=5"});
+  const EnergyBudget rebound =
+      run_budget({"deposition.count=1", "deposition.velocity=5", "run.time_step_fraction=0.02"});
   CHECK(rebound.counters.jkr_hysteresis > 0.0);
 }
 
@@ -66,15 +68,16 @@ TEST_CASE("energy budget: a 20-particle deposition closes and converges with the
   CHECK(coarse.counters.rolling_plastic > 0.0);
   CHECK(coarse.counters.twisting_damping > 0.0);
   CHECK(coarse.now.stored_normal < 0.0);  // settled JKR contacts sit in the adhesive well
-  // Measured -1.86e-3 and -8.7e-4: the part first order in dt that sleeping and Coulomb slip together leave
-  // (docs/deposition.md); it must at least halve with dt.
-  CHECK(std::abs(coarse.relative_residual()) < 2.5e-3);
-  CHECK(std::abs(fine.relative_residual()) < 1.25e-3);
-  CHECK(std::abs(fine.relative_residual()) < 0.6 * std::abs(coarse.relative_residual()));
+  // Measured -2.3e-4 and -5.0e-5 (ratio 0.22): second order in dt, as without sleeping. Before the mirrored
+  // sliding spring of a pair seen from its larger index (deposition.cpp) was fixed, a neighbour falling asleep or
+  // waking reversed the tangential force and left a part first order in dt: -1.86e-3 and -8.7e-4.
+  CHECK(std::abs(coarse.relative_residual()) < 4e-4);
+  CHECK(std::abs(fine.relative_residual()) < 0.35 * std::abs(coarse.relative_residual()));
 }
 
 TEST_CASE("energy budget: without sleeping the 20-particle budget closes at second order in dt", "[energy]") {
-  const EnergyBudget coarse = run_budget({"deposition.count=20", "run.seed=3", "run.sleep=false"});
+  const EnergyBudget coarse =
+      run_budget({"deposition.count=20", "run.seed=3", "run.sleep=false", "run.time_step_fraction=0.02"});
   const EnergyBudget fine =
       run_budget({"deposition.count=20", "run.seed=3", "run.sleep=false", "run.time_step_fraction=0.01"});
   INFO("residual " << coarse.relative_residual() << " at dt, " << fine.relative_residual() << " at dt/2");

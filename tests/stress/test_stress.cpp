@@ -80,10 +80,13 @@ void check_scene(const std::vector<std::string>& sets, double residual_bound) {
 
 TEST_CASE("stress: case a energy budget closes within 1 %", "[stress]") {
   // The acceptance: case a (the defaults: N = 1000, r_p = 1 µm, U0 = 0.5 m/s, ω = 30 mJ/m²), relative
-  // to the injected energy (measured -0.81 %, docs/deposition.md).
+  // to the injected energy. Measured -0.015 % at the default fraction 0.04 and +0.002 % at 0.02
+  // (docs/deposition.md); -0.82 % at 0.02 before the sliding spring of a pair seen from its larger index was
+  // mirrored (deposition.cpp), which the tighter bound guards.
   Deposition dep(make_scene({}));
   check_scene(dep, 1e-2);
   CHECK(std::abs(dep.energy().relative_residual()) < 1e-2);
+  CHECK(std::abs(dep.energy().relative_residual()) < 1e-3);
 }
 
 TEST_CASE("stress: strongest adhesion, w = 250 mJ/m^2 at U0 = 0.2 m/s", "[stress]") {
