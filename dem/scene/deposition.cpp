@@ -743,6 +743,21 @@ void Deposition::perturb(double amplitude, std::uint64_t seed) {
     p_.t[i] = Vec3::Zero();
     clear_damping(i);
   }
+  // A move that pulls a neck beyond its range tears it: the contact goes with its energy, as in any external act
+  // (counted in `before`, absent after). Left to the next evaluation, its break loss would extrapolate the force
+  // at the break point over the distance the particles jumped rather than travelled.
+  std::visit(
+      [&](const auto& law) {
+        const double pair_range = law.range(pp_), floor_range = law.range(pw_);
+        std::erase_if(contacts_.pairs, [&](const auto& kv) {
+          const auto i = static_cast<std::uint32_t>(kv.first >> 32);
+          const auto j = static_cast<std::uint32_t>(kv.first & 0xffffffffu);
+          return min_image(p_.x[j] - p_.x[i]).norm() - p_.radius[i] - p_.radius[j] > pair_range;
+        });
+        for (std::uint32_t i = 0; i < p_.size(); ++i)
+          if (p_.x[i].z() - p_.radius[i] > floor_range) contacts_.floor[i] = core::ContactRecord{};
+      },
+      law_);
   rebuild_all();
   if (energy_on_) energy_.injected += energy().now.total() - before;
 }

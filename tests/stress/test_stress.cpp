@@ -110,6 +110,9 @@ TEST_CASE("stress: a packing perturbed at random settles again", "[stress]") {
   REQUIRE(dep.run());
   dep.perturb(0.02 * dep.config().particle.radius, 99);
   check_scene(dep, 1e-2);
+  // Measured 1.1e-4 of the turnover, the same at every dt; 0.7-1.2 % while the necks torn by the move were
+  // broken at the next evaluation instead, with the break-point force extrapolated over the jump.
+  CHECK(std::abs(dep.energy().relative_to_turnover()) < 1e-3);
 }
 
 #else
