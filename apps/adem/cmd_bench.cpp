@@ -196,7 +196,8 @@ std::vector<RunResult> run_parallel(const std::vector<int>& items, int jobs, Fn 
 // rebounding collisions (Ad < 1) never reaches φ or Z. The collision error of a setting is the largest change of
 // the head-on sphere–sphere restitution over impact speeds of the paper's range that rebound (2–10 m/s), with the
 // setting's material (after the reduced-stiffness rule) and time-step fraction, against the unreduced material at
-// a fraction of 0.0025 (converged to 1e-4). Reported beside the packing errors, not part of the error score.
+// a fraction of 0.0025 (within 4e-4 of the result at half that). Reported beside the packing errors, not part of
+// the error score.
 constexpr double collision_speeds[] = {2.0, 3.0, 5.0, 10.0};
 json collision_error(const scene::SceneConfig& c) {
   auto setup = [&](const contact::Material& m, double fraction) {
@@ -351,8 +352,9 @@ Matrix settings_matrix(bool quick) {
   if (quick) return m;
   m.settings.push_back(
       {"dt*0.5", "time-step fraction " + num(0.5 * f0), {"run.time_step_fraction=" + num(0.5 * f0)}, false});
-  m.settings.push_back(
-      {"dt*4", "time-step fraction " + num(4 * f0), {"run.time_step_fraction=" + num(4 * f0)}, false});
+  // No dt*3 or dt*4: from a fraction of about 0.12 of the shortest contact period on, some packings never come
+  // to rest (2 of 4 seeds of this scene at 0.12, none at 0.16, in 120 s each, against 0.1 s at 0.04): a
+  // particle held by several contacts rings faster than any single contact period the step is scaled by.
   m.settings.push_back({"sleep-energy*0.1",
                         "sleep below " + num(0.1 * e0) + " x the yield energy",
                         {"run.sleep_energy_fraction=" + num(0.1 * e0)},

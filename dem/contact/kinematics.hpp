@@ -14,7 +14,7 @@
 // δ_(n+1) - δ_n = δ̇·dt holds for that velocity: the springs, the energy bookkeeping and the spring increments
 // use `delta_rate`. The normal dashpot F_nd = η_N·δ̇ should see the rate at t_(n+1) itself; fed the half-step
 // rate it lags by dt/2 and the restitution error is first order in dt (sphere-sphere at 3 m/s, case a material:
-// -2.5 % at the default fraction 0.02). `damping_rate` is the end-of-step rate predicted with the last
+// -2.8 % at the fraction 0.02). `damping_rate` is the end-of-step rate predicted with the last
 // acceleration, v_(n+1/2) + a_n·dt/2 = v_(n+1) + O(dt²) (the predictor of Groot & Warren's modified velocity
 // Verlet, J. Chem. Phys. 107, 4423 (1997), with λ = 1); the caller adds that prediction (add_predicted_rate),
 // otherwise it equals delta_rate. The tangential, rolling and twisting dashpots keep the half-step velocity.

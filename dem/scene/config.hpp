@@ -27,7 +27,7 @@ struct DepositionParams {
 
 struct RunParams {
   std::int64_t seed = 1;
-  double time_step_fraction = 0.02;   // dt = fraction · shortest contact period
+  double time_step_fraction = 0.04;   // dt = fraction · shortest contact period (docs/physics.md)
   double time_step = 0.0;             // fixed dt [s] (0 = from the fraction); refused above the stability limit
   bool analytic_flight = true;        // skip the steps of free flight
   bool sleep = true;                  // freeze settled particles

@@ -20,7 +20,7 @@ struct PairSetup {
   contact::Sphere sphere_i{};
   contact::Sphere sphere_j{};
   bool plane = false;                // sphere_i against the plane z = 0 (same material)
-  double time_step_fraction = 0.02;  // dt = fraction · shortest contact period
+  double time_step_fraction = 0.04;  // dt = fraction · shortest contact period (as the deposition)
 };
 
 // Validates material, spheres and the time-step fraction (InputError naming the key).
