@@ -40,8 +40,8 @@ TEST_CASE("energy budget: one particle on the adhesive floor, sticking and rebou
     INFO("U0 = " << u0 << " m/s, residual " << b.relative_residual());
     CHECK(b.counters.normal_damping > 0.0);
     CHECK(b.counters.dissipated() > 0.5 * b.counters.injected);  // it ends at rest: nearly all is gone
-    // Measured -2.9e-4 (sticking) and -1.1e-4 (rebound) of the injected energy at dt = 0.02 of the shortest
-    // period, second order in dt (-7.3e-5 at dt/2, docs/deposition.md): what is left is integration error.
+    // Measured -2.9e-4 (sticking) and -2.7e-4 (rebound) of the injected energy at dt = 0.02 of the shortest
+    // period, second order in dt (-1.1e-3 and -7.6e-4 at 0.04, docs/deposition.md): integration error.
     CHECK(std::abs(b.relative_residual()) < 1e-3);
   }
   // The rebound breaks the floor contact: the snap-off loss is the JKR hysteresis W = 0.9355 F_C δ_C of the
