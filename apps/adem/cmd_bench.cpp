@@ -353,8 +353,8 @@ Matrix settings_matrix(bool quick) {
   m.settings.push_back(
       {"dt*0.5", "time-step fraction " + num(0.5 * f0), {"run.time_step_fraction=" + num(0.5 * f0)}, false});
   // No dt*3 or dt*4: from a fraction of about 0.12 of the shortest contact period on, some packings never come
-  // to rest (2 of 4 seeds of this scene at 0.12, none at 0.16, in 120 s each, against 0.1 s at 0.04): a
-  // particle held by several contacts rings faster than any single contact period the step is scaled by.
+  // to rest (2 of 4 seeds of this scene at 0.12, none at 0.16, in 120 s each, against 0.1 s at 0.04;
+  // docs/physics.md, "Time step").
   m.settings.push_back({"sleep-energy*0.1",
                         "sleep below " + num(0.1 * e0) + " x the yield energy",
                         {"run.sleep_energy_fraction=" + num(0.1 * e0)},
