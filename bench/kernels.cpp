@@ -1,5 +1,6 @@
 // Kernel figures of the deposition engine (Google Benchmark):
-//   - the JKR inversion a(δ) alone (jkr::contact_radius_ratio, the closed-form quartic root of jkr.hpp);
+//   - the JKR inversion a(δ) alone: the closed-form quartic root (jkr::contact_radius_ratio) and Newton from the
+//     previous step's root (jkr::contact_radius_root, what the engine runs for a contact it follows);
 //   - one full contact evaluation (kinematics + the composite of model.hpp: normal, dashpot, sliding, rolling,
 //     twisting, assembly), JKR and Hertz, for pairs in contact over a spread of overlaps and velocities;
 //   - one particle update: the per-particle work of the velocity-Verlet step of the engine (half kick, drift
@@ -80,6 +81,24 @@ void BM_JkrInversionLatency(benchmark::State& state) {
 }
 BENCHMARK(BM_JkrInversionLatency);
 
+// a(δ) as the engine solves it for a contact followed step by step (jkr::contact_radius_root): Newton from the
+// root of the previous evaluation, along d = 4.5 + 5.5·sin(2πk/4096) (steps of up to 0.2 % in a, a contact
+// moving fast; a settled one changes by ~1e-9 a step and needs one Newton step). Each input waits for the
+// previous result, as the closed-form latency figure above.
+void BM_JkrInversionFollowed(benchmark::State& state) {
+  std::vector<double> d(samples);
+  for (std::size_t k = 0; k < samples; ++k) d[k] = 4.5 + 5.5 * std::sin(2.0 * contact::pi * k / samples);
+  std::size_t k = 0;
+  double y = 0.0;
+  for (auto _ : state) {
+    y = contact::jkr::contact_radius_root(d[k], y);
+    k = (k + 1) & (samples - 1);
+  }
+  benchmark::DoNotOptimize(y);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_JkrInversionFollowed);
+
 // Pairs in contact: overlaps uniform in [-δ_C, 3δ_C] (JKR) or [0, 3δ_C] (Hertz), speeds up to U0 = 0.5 m/s and
 // spins up to U0/r_p in random directions, as in a settling packing.
 struct PairSample {
@@ -109,14 +128,20 @@ std::vector<PairSample> pair_samples(const contact::PairConstants& pc, double de
   return s;
 }
 
-template <class Law>
+// followed: each contact carries the a(δ) root of a previous step 1e-6 δ_C away (the engine's case); otherwise
+// none (a contact's first evaluation: the closed form).
+template <class Law, bool followed>
 void BM_ContactEvaluation(benchmark::State& state) {
   const contact::PairConstants pc = case_a_pair();
   const Law law{};
   const bool jkr = std::is_same_v<Law, contact::JkrContact>;
   const auto s = pair_samples(pc, jkr ? -1.0 : 0.0);
   std::vector<contact::ContactHistory> h(samples);
-  for (auto& x : h) x.in_contact = true;
+  for (std::size_t k = 0; k < samples; ++k) {
+    h[k].in_contact = true;
+    const double d = (pc.r_i + pc.r_j - s[k].dist) / pc.delta_C;
+    if (followed) h[k].radius_root = std::sqrt(contact::jkr::contact_radius_ratio(d - 1e-6));
+  }
   const double dt = case_a_dt();
   std::size_t k = 0;
   for (auto _ : state) {
@@ -130,8 +155,9 @@ void BM_ContactEvaluation(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
-BENCHMARK(BM_ContactEvaluation<contact::JkrContact>)->Name("BM_ContactEvaluation/jkr");
-BENCHMARK(BM_ContactEvaluation<contact::HertzContact>)->Name("BM_ContactEvaluation/hertz");
+BENCHMARK(BM_ContactEvaluation<contact::JkrContact, true>)->Name("BM_ContactEvaluation/jkr");
+BENCHMARK(BM_ContactEvaluation<contact::JkrContact, false>)->Name("BM_ContactEvaluation/jkr-first");
+BENCHMARK(BM_ContactEvaluation<contact::HertzContact, false>)->Name("BM_ContactEvaluation/hertz");
 
 // The engine's per-particle step work on N active particles (one iteration = one step over all of them).
 void BM_ParticleUpdate(benchmark::State& state) {

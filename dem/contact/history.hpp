@@ -11,6 +11,7 @@ struct ContactHistory {
   Vec3 sliding_spring = Vec3::Zero();     // ξ_s = ∫ v_slip dt, in the tangent plane [m]
   Vec3 rolling_spring = Vec3::Zero();     // ξ_r = ∫ v_L dt, in the tangent plane [m]
   double twisting_angle = 0.0;            // ∫ Ω_T dt [rad]
+  double radius_root = 0.0;               // sqrt(a/a0) at the last evaluation (JKR): where the next a(δ) solve starts
 };
 
 // The same contact seen from the other particle (i and j swapped). n → -n and v_slip → -v_slip, so the sliding

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 
 namespace adem::contact::jkr {
@@ -63,6 +64,22 @@ double contact_radius_ratio(double d) {
   const double root = std::sqrt(std::max(0.0, 2.0 * s * inv_3m - s * s));
   const double y = 0.5 * (s + root);
   return std::max(y * y, jkr_x_break);
+}
+
+double contact_radius_root(double d, double y0) {
+  static const double inv_cbrt6 = 1.0 / cbrt6;
+  const double half_D = 0.5 * d * inv_cbrt6;
+  double y = y0;
+  if (std::isfinite(y) && y > 0.0)
+    for (int k = 0; k < 4; ++k) {
+      const double y3 = y * y * y;
+      const double slope = 4.0 * y3 - 2.0 / 3.0;  // F'(y)
+      if (!(slope >= 1.0)) break;                 // near the branch point (or NaN d): the closed form
+      const double step = (y3 * y - 2.0 / 3.0 * y - half_D) / slope;
+      y -= step;
+      if (std::abs(step) <= 1e-8 * y) return y;
+    }
+  return std::sqrt(contact_radius_ratio(d));
 }
 
 double contact_radius_ratio_from_load(double f) {

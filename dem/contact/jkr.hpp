@@ -34,6 +34,7 @@ Scales scales(double R, double E, double omega);
 
 // Dimensionless relations, x = a/a0.
 inline double force_ratio(double x) { return 4.0 * x * x * x - 4.0 * x * std::sqrt(x); }         // F/F_C
+inline double force_ratio_of_root(double y) { const double y3 = y * y * y; return 4.0 * y3 * (y3 - 1.0); }  // y = x^(1/2)
 inline double overlap_ratio(double x) { return cbrt6 * (2.0 * x * x - 4.0 / 3.0 * std::sqrt(x)); }  // δ/δ_C
 
 // Elastic + surface energy stored in the contact relative to the moment it was made (δ = 0 on approach),
@@ -44,6 +45,17 @@ double energy_ratio(double x);
 // x = a/a0 on the stable branch for d = δ/δ_C ≥ -1 (closed form). For d < -1 (no JKR solution) it returns the
 // branch point 6^(-2/3); callers must have broken the contact there.
 double contact_radius_ratio(double d);
+
+// The same root from a starting point, for a contact followed step by step: y = sqrt(a/a0) by Newton's method on
+// F(y) = y⁴ - (2/3)y - D/2 from y0 (the root of the contact's previous evaluation; 0 = none). F is convex and
+// increasing on the branch, so the iteration is monotone after its first step and quadratic: it stops once a
+// step is below 1e-8·y, which leaves an error of about 1.5·(step/y)²·y ≤ 2e-16·y. A settled or slowly moving
+// contact needs one step (a division and four products) where the closed form waits on a cube root, four
+// square roots and four divisions. Near the branch point F'(y) = 4y³ - 2/3 vanishes and Newton slows down, so
+// below F' = 1 (x < 0.56, d < -0.68: a contact pulled apart), without a usable y0, or when four steps do not
+// settle it (an impact's first steps), the closed form answers. Agrees with sqrt(contact_radius_ratio(d))
+// within 1e-15 (tests/contact).
+double contact_radius_root(double d, double y0);
 
 // Energy lost in one approach–separation cycle of an undamped JKR contact: the work against adhesion from
 // δ = 0 to the break at δ = -δ_C along the stable branch, W/(F_C δ_C) = U(x_break)/(F_C δ_C). It is what an

@@ -76,7 +76,7 @@ struct ContactLaw {
 
   ContactForces evaluate(const PairConstants& pc, const Kinematics& k, ContactHistory& h, double dt) const {
     ContactForces out;
-    const NormalResult nr = normal(pc, k.delta, h.in_contact);
+    const NormalResult nr = normal(pc, k.delta, h.in_contact, h.radius_root);
     if (!nr.in_contact) {
       out.broken = h.in_contact;
       h = ContactHistory{};
@@ -84,6 +84,7 @@ struct ContactLaw {
     }
     out.made = !h.in_contact;
     h.in_contact = true;
+    h.radius_root = nr.root;
     out.in_contact = true;
     out.contact_radius = nr.a;
     out.elastic_normal_force = nr.F_ne;

@@ -16,6 +16,7 @@ struct NormalResult {
   bool in_contact = false;
   double a = 0.0;          // contact radius [m]
   double a_over_a0 = 0.0;  // x (JKR); 0 for Hertz
+  double root = 0.0;       // sqrt(x) (JKR; the next evaluation's starting point, jkr::contact_radius_root); 0 for Hertz
   double F_ne = 0.0;       // elastic + adhesive normal force [N], positive = repulsive
   double F_C = 0.0;        // adhesion scale entering the limits (0 for Hertz)
 };
@@ -26,13 +27,15 @@ struct JkrNormal {
   // The range beyond geometric contact over which a made contact persists (neighbour-search skin).
   static double range(const PairConstants& pc) { return pc.delta_C; }
 
-  NormalResult operator()(const PairConstants& pc, double delta, bool was_in_contact) const {
+  // root_guess: sqrt(a/a0) of the contact's previous evaluation (0 = none: the closed form).
+  NormalResult operator()(const PairConstants& pc, double delta, bool was_in_contact, double root_guess = 0.0) const {
     NormalResult r;
     r.in_contact = was_in_contact ? delta >= -pc.delta_C : delta >= 0.0;
     if (!r.in_contact) return r;
-    r.a_over_a0 = jkr::contact_radius_ratio(delta / pc.delta_C);
+    r.root = jkr::contact_radius_root(delta / pc.delta_C, root_guess);
+    r.a_over_a0 = r.root * r.root;
     r.a = r.a_over_a0 * pc.a0;
-    r.F_ne = pc.F_C * jkr::force_ratio(r.a_over_a0);
+    r.F_ne = pc.F_C * jkr::force_ratio_of_root(r.root);
     r.F_C = pc.F_C;
     return r;
   }
@@ -48,7 +51,7 @@ struct HertzNormal {
 
   static double range(const PairConstants&) { return 0.0; }
 
-  NormalResult operator()(const PairConstants& pc, double delta, bool /*was_in_contact*/) const {
+  NormalResult operator()(const PairConstants& pc, double delta, bool /*was_in_contact*/, double = 0.0) const {
     NormalResult r;
     r.in_contact = delta > 0.0;
     if (!r.in_contact) return r;

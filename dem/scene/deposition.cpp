@@ -1101,7 +1101,33 @@ std::vector<OutputContact> Deposition::contacts() const {
 
 namespace {
 
-constexpr char magic[8] = {'A', 'D', 'E', 'M', 'C', 'K', 'P', '3'};  // 2: the energy counters; 3: rigid flights
+// 2: the energy counters; 3: rigid flights; 4: the contact-radius root in the contact history. Version 3 is still
+// read (its records without the root, which then starts from the closed form).
+constexpr char magic[8] = {'A', 'D', 'E', 'M', 'C', 'K', 'P', '4'};
+constexpr char magic_v3[8] = {'A', 'D', 'E', 'M', 'C', 'K', 'P', '3'};
+
+// The contact record as version 3 stored it.
+struct ContactRecordV3 {
+  struct {
+    bool in_contact;
+    Vec3 sliding_spring, rolling_spring;
+    double twisting_angle;
+  } history;
+  Vec3 force_ref;
+  std::uint32_t ref_epoch;
+
+  core::ContactRecord upgraded() const {
+    core::ContactRecord r;
+    r.history.in_contact = history.in_contact;
+    r.history.sliding_spring = history.sliding_spring;
+    r.history.rolling_spring = history.rolling_spring;
+    r.history.twisting_angle = history.twisting_angle;
+    r.force_ref = force_ref;
+    r.ref_epoch = ref_epoch;
+    return r;
+  }
+};
+static_assert(sizeof(ContactRecordV3) == 96, "the version-3 record layout (x86-64)");
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -1186,7 +1212,15 @@ void Deposition::load(const std::filesystem::path& file) {
   if (!in) throw InputError("resume", "cannot read the checkpoint " + file.string());
   char m[8];
   in.read(m, sizeof m);
-  if (!in || !std::equal(m, m + 8, magic)) throw InputError("resume", file.string() + " is not an adem checkpoint");
+  const bool v3 = in && std::equal(m, m + 8, magic_v3);
+  if (!in || !(v3 || std::equal(m, m + 8, magic)))
+    throw InputError("resume", file.string() + " is not an adem checkpoint");
+  auto get_record = [&](core::ContactRecord& r) {
+    if (!v3) return get(in, r);
+    ContactRecordV3 old{};
+    get(in, old);
+    r = old.upgraded();
+  };
   if (get_str(in) != identity(cfg_))
     throw InputError("resume", "the checkpoint " + file.string() + " belongs to a different scene configuration");
   get(in, time_);
@@ -1214,9 +1248,16 @@ void Deposition::load(const std::filesystem::path& file) {
   for (std::uint64_t k = 0; k < n; ++k) {
     std::uint64_t key = 0;
     get(in, key);
-    get(in, contacts_.pairs[key]);
+    get_record(contacts_.pairs[key]);
   }
-  get_vec(in, contacts_.floor);
+  if (v3) {
+    std::vector<ContactRecordV3> floor;
+    get_vec(in, floor);
+    contacts_.floor.clear();
+    for (const auto& r : floor) contacts_.floor.push_back(r.upgraded());
+  } else {
+    get_vec(in, contacts_.floor);
+  }
   get_vec(in, damping_);
   if (!in || p_.x.size() != p_.radius.size()) throw InputError("resume", "the checkpoint " + file.string() + " is truncated");
   p_.flight_wake.assign(p_.size(), 0.0);

@@ -1,6 +1,7 @@
 // JKR relations against their analytic values (DESIGN §1.1).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 
 #include "dem/contact/jkr.hpp"
 #include "dem/contact/normal.hpp"
@@ -89,6 +90,44 @@ TEST_CASE("JKR a(delta) closed form: round trips over the whole stable branch", 
       CHECK(x > prev);
       prev = x;
     }
+  }
+}
+
+TEST_CASE("JKR a(delta) from a starting point (Newton) agrees with the closed form", "[jkr]") {
+  auto closed = [](double d) { return std::sqrt(jkr::contact_radius_ratio(d)); };
+  SECTION("from the root perturbed by 1e-12 to a factor 10, over -1 <= d <= 1e6, within 1e-15") {
+    double worst = 0.0;
+    for (int k = 0; k <= 4000; ++k) {
+      const double t = k / 4000.0;
+      const double d = -1.0 + 1e6 * std::pow(t, 6);
+      const double y = closed(d);
+      for (double f : {1.0, 1.0 + 1e-12, 1.0 - 1e-9, 1.0 + 1e-6, 1.0 - 1e-3, 1.1, 0.8, 2.0, 10.0})
+        worst = std::max(worst, std::abs(jkr::contact_radius_root(d, f * y) / y - 1.0));
+    }
+    CHECK(worst <= 1e-15);
+  }
+  SECTION("followed step by step, as a contact is: each guess the previous answer, within 1e-15") {
+    double worst = 0.0, y = 0.0;
+    for (int k = 0; k <= 200000; ++k) {  // load, unload to the break and reload, in 1e-4 δ_C steps near the break
+      const double t = k / 200000.0;
+      const double d = 50.0 * std::sin(6.0 * t) * std::sin(6.0 * t) - 1.0;
+      y = jkr::contact_radius_root(d, y);
+      worst = std::max(worst, std::abs(y / closed(d) - 1.0));
+    }
+    CHECK(worst <= 1e-15);
+  }
+  SECTION("no usable starting point, or near the branch point: the closed form itself") {
+    for (double d : {-1.0, -0.9, -0.7, 0.0, 1.0, 1e3}) {
+      const double y = closed(d);
+      for (double y0 : {0.0, -1.0, std::numeric_limits<double>::infinity(), std::nan("")})
+        CHECK(jkr::contact_radius_root(d, y0) == y);
+    }
+    for (double d : {-1.0, -0.95, -0.8, -0.7}) CHECK(jkr::contact_radius_root(d, closed(d) * 1.001) == closed(d));
+    CHECK(std::isnan(jkr::contact_radius_root(std::nan(""), 1.0)));
+  }
+  SECTION("the force from the root: 4y^6 - 4y^3 = force_ratio(y^2)") {
+    for (double y : {0.55, 0.7, 0.9, 1.0, 1.3, 3.0, 30.0})
+      CHECK_THAT(jkr::force_ratio_of_root(y), WithinAbs(jkr::force_ratio(y * y), 1e-13 * std::max(1.0, std::pow(y, 6))));
   }
 }
 

@@ -115,14 +115,16 @@ TEST_CASE("energy budget: rigid flights of bound clusters (the Ad = 0.004 corner
   // 1 um spheres at 10 m/s on w = 1 mJ/m^2: impacts knock particles off the floor as dimers and trimers, which
   // fly for milliseconds as rigid bodies. Their motion is exact; the relative motion dropped at take-off is
   // booked with the sleepers' (counters.sleep).
-  const std::vector<std::string> corner = {"deposition.count=8", "particle.radius=1e-6", "deposition.velocity=10",
+  // 20 particles: 6, 9 and 12 rigid flights for seeds 1-3 (8 particles gave none or a few, depending on the
+  // last bits of the trajectory).
+  const std::vector<std::string> corner = {"deposition.count=20", "particle.radius=1e-6", "deposition.velocity=10",
                                            "material.work_of_adhesion=0.001"};
   Deposition dep(make_scene(corner));
   REQUIRE(dep.run());
   CHECK(dep.stats().rigid_flights > 0);
   const EnergyBudget b = dep.energy();
-  // Measured -4.4e-4 of the injected energy (default step; -6.3e-4 for seed 2): the integration error of the
-  // 20-particle scene's order.
+  // Measured -5.9e-4 of the injected energy (default step; -5.6e-4 for seed 2, -4.5e-4 for seed 3): the
+  // integration error of a 20-particle scene.
   INFO("rigid flights " << dep.stats().rigid_flights << ", residual " << b.relative_residual());
   CHECK(std::abs(b.relative_residual()) < 1e-3);
   CHECK(b.counters.sleep > 0.0);
