@@ -87,7 +87,7 @@ BENCHMARK(BM_JkrInversionLatency);
 // previous result, as the closed-form latency figure above.
 void BM_JkrInversionFollowed(benchmark::State& state) {
   std::vector<double> d(samples);
-  for (std::size_t k = 0; k < samples; ++k) d[k] = 4.5 + 5.5 * std::sin(2.0 * contact::pi * k / samples);
+  for (std::size_t k = 0; k < samples; ++k) d[k] = 4.5 + 5.5 * std::sin(2.0 * contact::pi * static_cast<double>(k) / samples);
   std::size_t k = 0;
   double y = 0.0;
   for (auto _ : state) {

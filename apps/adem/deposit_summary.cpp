@@ -76,6 +76,8 @@ nlohmann::json deposit_summary(const scene::Deposition& dep, double wall_time_s,
   s["time_scales_s"] = {{"collision", ts.collision}, {"normal", ts.normal}, {"jkr", ts.jkr},
                         {"sliding", ts.sliding},     {"rolling", ts.rolling}, {"twisting", ts.twisting},
                         {"stability_limit", ts.stability_limit}};
+  const scene::WakeStats& ws = dep.wake_stats();
+  static_assert(scene::WakeStats::bins == 8, "the decades below");
   const double full = static_cast<double>(st.particle_steps) + st.flight_steps_skipped + st.sleeping_steps_skipped;
   s["work"] = {{"particle_steps_integrated", st.particle_steps},
                {"particle_steps_skipped_flight", st.flight_steps_skipped},
@@ -87,6 +89,12 @@ nlohmann::json deposit_summary(const scene::Deposition& dep, double wall_time_s,
                {"list_builds", st.list_builds},
                {"sleeps", st.sleeps},
                {"wake_ups", st.wake_ups},
+               {"wake_ups_by", {{"contact_made", ws.by_contact_made},
+                                {"contact_broken", ws.by_contact_broken},
+                                {"force_change", ws.by_force}}},
+               {"wake_displacement_r_p",
+                {{"decades", {"<1e-6", "1e-6..1e-5", "1e-5..1e-4", "1e-4..1e-3", "1e-3..1e-2", "1e-2..0.1", "0.1..1", ">=1"}},
+                 {"counts", std::vector<std::int64_t>(std::begin(ws.displacement), std::end(ws.displacement))}}},
                {"rigid_flights", st.rigid_flights},
                {"steps_jumped", st.time_jumps}};
   s["config"] = scene::to_json(cfg);

@@ -108,6 +108,8 @@ Deposition::Deposition(const SceneConfig& cfg) : cfg_(cfg) {
   kick_ahead_.assign(n, Vec3::Zero());
   rigid_of_.assign(n, -1);
   rigid_quiet_.assign(n, 0.0);
+  wake_x_.assign(n, Vec3::Zero());
+  woken_.assign(n, 0);
   local_.assign(n, 0);
   // Free clusters are looked for 8 times per sleep time (the rigid motion must hold at every look).
   rigid_check_every_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(sleep_time_ / (8.0 * dt_)));
@@ -689,8 +691,21 @@ void Deposition::build_lists() {
   ++stats_.list_builds;
 }
 
-void Deposition::wake(std::uint32_t i) {
+int WakeStats::bin_of(double d) {
+  int k = 0;
+  for (double edge = 1e-6; k < bins - 1 && d >= edge; edge *= 10.0) ++k;
+  return k;
+}
+
+void Deposition::wake(std::uint32_t i, WakeCause why) {
   if (p_.state[i] != State::sleeping) return;
+  switch (why) {
+    case WakeCause::made: ++wake_stats_.by_contact_made; break;
+    case WakeCause::broken: ++wake_stats_.by_contact_broken; break;
+    case WakeCause::force: ++wake_stats_.by_force; break;
+  }
+  wake_x_[i] = p_.x[i];
+  woken_[i] = 1;
   p_.state[i] = State::active;
   p_.quiet_time[i] = 0.0;
   p_.f[i] = p_.mass[i] * g_vec;  // recomputed at the next force evaluation; v = 0 so the half kick is harmless
@@ -774,7 +789,7 @@ void Deposition::compute_forces() {
               contacts_.pairs.erase(core::pair_key(i, j));
               e.rec = nullptr;
               p_.quiet_time[i] = 0.0;
-              if (j_active) p_.quiet_time[j] = 0.0; else to_wake_.push_back(j);
+              if (j_active) p_.quiet_time[j] = 0.0; else to_wake_.push_back({j, WakeCause::broken});
             }
             continue;
           }
@@ -812,12 +827,12 @@ void Deposition::compute_forces() {
             if (cf.made) p_.quiet_time[i] = p_.quiet_time[j] = 0.0;
           } else if (cf.made) {
             p_.quiet_time[i] = 0.0;
-            to_wake_.push_back(j);
+            to_wake_.push_back({j, WakeCause::made});
           } else if (e.rec->ref_epoch != p_.sleep_epoch[j]) {
             e.rec->ref_epoch = p_.sleep_epoch[j];
             e.rec->force_ref = cf.force_i;
           } else if ((cf.force_i - e.rec->force_ref).squaredNorm() > wake_force_ * wake_force_) {
-            to_wake_.push_back(j);
+            to_wake_.push_back({j, WakeCause::force});
           }
         }
         const Vec3 up = Vec3::UnitZ();
@@ -916,6 +931,10 @@ void Deposition::step() {
   for (std::uint32_t i : asleep) {
     if (energy_on_)  // the kinetic energy a sleeper gives up
       energy_.sleep += 0.5 * (p_.mass[i] * p_.v[i].squaredNorm() + p_.w[i].squaredNorm() / p_.inv_inertia[i]);
+    if (woken_[i]) {
+      ++wake_stats_.displacement[WakeStats::bin_of(min_image(p_.x[i] - wake_x_[i]).norm() / p_.radius[i])];
+      woken_[i] = 0;
+    }
     p_.state[i] = State::sleeping;
     p_.v[i] = p_.w[i] = Vec3::Zero();
     ++p_.sleep_epoch[i];
@@ -928,9 +947,8 @@ void Deposition::step() {
   }
   for (std::uint32_t i : off) maybe_take_off(i);
   if (!to_wake_.empty()) {
-    std::sort(to_wake_.begin(), to_wake_.end());
-    to_wake_.erase(std::unique(to_wake_.begin(), to_wake_.end()), to_wake_.end());
-    for (std::uint32_t j : to_wake_) wake(j);
+    std::sort(to_wake_.begin(), to_wake_.end());  // by particle, then cause: the first of a particle's causes
+    for (const auto& [j, why] : to_wake_) wake(j, why);  // (wake() ignores the repeats: j is no longer asleep)
     to_wake_.clear();
   }
   if (!flying_.empty()) {
@@ -1101,8 +1119,9 @@ std::vector<OutputContact> Deposition::contacts() const {
 
 namespace {
 
-// 2: the energy counters; 3: rigid flights; 4: the contact-radius root in the contact history. Version 3 is still
-// read (its records without the root, which then starts from the closed form).
+// 2: the energy counters; 3: rigid flights; 4: the contact-radius root in the contact history, the wake
+// statistics. Version 3 is still read (its records without the root, which then starts from the closed form;
+// the wake statistics count from the resume).
 constexpr char magic[8] = {'A', 'D', 'E', 'M', 'C', 'K', 'P', '4'};
 constexpr char magic_v3[8] = {'A', 'D', 'E', 'M', 'C', 'K', 'P', '3'};
 
@@ -1204,6 +1223,9 @@ void Deposition::save(const std::filesystem::path& file) const {
     }
     put_vec(o, contacts_.floor);
     put_vec(o, damping_);
+    put(o, wake_stats_);
+    put_vec(o, wake_x_);
+    put_vec(o, woken_);
   });
 }
 
@@ -1259,6 +1281,15 @@ void Deposition::load(const std::filesystem::path& file) {
     get_vec(in, contacts_.floor);
   }
   get_vec(in, damping_);
+  if (v3) {  // (no wake statistics: they count from the resume)
+    wake_stats_ = WakeStats{};
+    wake_x_.assign(p_.size(), Vec3::Zero());
+    woken_.assign(p_.size(), 0);
+  } else {
+    get(in, wake_stats_);
+    get_vec(in, wake_x_);
+    get_vec(in, woken_);
+  }
   if (!in || p_.x.size() != p_.radius.size()) throw InputError("resume", "the checkpoint " + file.string() + " is truncated");
   p_.flight_wake.assign(p_.size(), 0.0);
   p_.flight_static_wake.assign(p_.size(), 0.0);

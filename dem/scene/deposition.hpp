@@ -56,6 +56,19 @@ struct RunStats {
   double time_jumped = 0.0;                    // [s]
 };
 
+// Why sleepers woke, and how far each moved between a wake-up and its next sleep (docs/deposition.md, "Wake-ups").
+// A wake whose particle moves by elastic-adjustment amounts (≲ 1e-4 r_p) only costs time; one that moves by
+// 1e-2 r_p and more is motion the packing makes.
+struct WakeStats {
+  std::int64_t by_contact_made = 0;    // an active particle made a contact with the sleeper
+  std::int64_t by_contact_broken = 0;  // a contact of an active particle with the sleeper broke
+  std::int64_t by_force = 0;           // a contact force on the sleeper changed by more than wake_force_fraction × F_C
+  // Displacement |x_sleep - x_wake| / r_p by decade: < 1e-6, [1e-6, 1e-5), ..., [0.1, 1), ≥ 1.
+  static constexpr int bins = 8;
+  std::int64_t displacement[bins] = {};
+  static int bin_of(double d_over_rp);
+};
+
 struct OutputContact {
   std::int64_t i = 0, j = 0;  // j = -1: the floor
   Vec3 normal = Vec3::Zero(); // unit normal from i to j
@@ -90,6 +103,7 @@ class Deposition {
   const SceneConfig& config() const { return cfg_; }
   const core::ParticleStore& particles() const { return p_; }
   const RunStats& stats() const { return stats_; }
+  const WakeStats& wake_stats() const { return wake_stats_; }
   double time() const { return time_; }
   double time_step() const { return dt_; }
   std::int64_t released() const { return next_release_; }
@@ -148,7 +162,8 @@ class Deposition {
   void compute_forces();
   void build_lists();
   void update_sleep(std::uint32_t i);
-  void wake(std::uint32_t i);
+  enum class WakeCause : std::uint8_t { made, broken, force };  // the order decides when several came at once
+  void wake(std::uint32_t i, WakeCause why);
   void check_health(std::uint32_t i) const;
   void half_kick(std::uint32_t i, double h);
   void clear_damping(std::uint32_t i);
@@ -188,6 +203,9 @@ class Deposition {
   double quiet_all_ = 0.0;  // full runs: how long the whole scene has been quiet
   bool converged_ = false;
   RunStats stats_;
+  WakeStats wake_stats_;
+  std::vector<Vec3> wake_x_;    // where each particle was last woken
+  std::vector<char> woken_;     // woken since it last slept (its next sleep is counted in wake_stats_)
   // Energy bookkeeping (run.energy_budget): the cumulative terms, and per particle the dissipative parts of the
   // force and torque of the last force evaluation, whose work each half kick realises.
   struct DampingLoad {
@@ -209,7 +227,7 @@ class Deposition {
   std::vector<std::uint32_t> flying_;
   std::vector<PairEntry> pairs_;
   bool lists_dirty_ = true;
-  std::vector<std::uint32_t> to_wake_;
+  std::vector<std::pair<std::uint32_t, WakeCause>> to_wake_;
   std::vector<std::uint32_t> contact_count_;  // contacts of each active particle in the last force evaluation
   std::vector<Vec3> kick_ahead_;  // F·dt/(2m) of the last forces: the dashpots' end-of-step velocity (kinematics.hpp)
   double top_sleeping_ = 0.0;                 // highest top (z + r) of a sleeping particle

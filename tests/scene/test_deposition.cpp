@@ -1,5 +1,6 @@
 // Small depositions: physical sanity, determinism, checkpoint/resume equivalence, the skips against full runs.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -81,11 +82,40 @@ TEST_CASE("a run resumed from a checkpoint ends bit-identical to an uninterrupte
   resumed.load(ckpt);
   resumed.run();
   CHECK(same_state(full, resumed));
+  const WakeStats &wf = full.wake_stats(), &wr = resumed.wake_stats();  // (checkpointed too)
+  CHECK(wr.by_force == wf.by_force);
+  CHECK(wr.by_contact_made == wf.by_contact_made);
+  CHECK(std::equal(std::begin(wr.displacement), std::end(wr.displacement), std::begin(wf.displacement)));
   // a checkpoint of another scene is refused
   SceneConfig other = small_scene(26, 5);
   Deposition wrong(other);
   CHECK_THROWS_AS(wrong.load(ckpt), InputError);
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("wake statistics: every wake-up has one cause, and each is counted once more when it sleeps", "[deposition]") {
+  // Ad = 0.004 corner (1 um, 10 m/s, w = 1 mJ/m^2): impacts wake the packing.
+  SceneConfig cfg;
+  cfg.deposition.count = 20;
+  cfg.deposition.velocity = 10.0;
+  cfg.material.work_of_adhesion = 1e-3;
+  resolve(cfg);
+  Deposition d(cfg);
+  REQUIRE(d.run());
+  const WakeStats& w = d.wake_stats();
+  CHECK(d.stats().wake_ups > 0);
+  CHECK(w.by_contact_made + w.by_contact_broken + w.by_force == d.stats().wake_ups);
+  std::int64_t slept = 0;
+  for (auto c : w.displacement) slept += c;
+  CHECK(slept == d.stats().wake_ups);  // at rest: every woken particle slept again
+  // the decades: < 1e-6, [1e-6, 1e-5), ..., [0.1, 1), >= 1
+  CHECK(WakeStats::bin_of(0.0) == 0);
+  CHECK(WakeStats::bin_of(5e-7) == 0);
+  CHECK(WakeStats::bin_of(2e-6) == 1);
+  CHECK(WakeStats::bin_of(5e-3) == 4);
+  CHECK(WakeStats::bin_of(0.5) == 6);
+  CHECK(WakeStats::bin_of(1.5) == 7);
+  CHECK(WakeStats::bin_of(1e6) == 7);
 }
 
 TEST_CASE("stream mode deposits everything and comes to rest", "[deposition]") {
