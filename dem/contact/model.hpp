@@ -238,12 +238,15 @@ struct ContactLaw {
 };
 
 using JkrContact = ContactLaw<JkrNormal>;
+using JkrClosedFormContact = ContactLaw<JkrClosedFormNormal>;
 using HertzContact = ContactLaw<HertzNormal>;
-using AnyContactLaw = std::variant<JkrContact, HertzContact>;
+using AnyContactLaw = std::variant<JkrContact, HertzContact, JkrClosedFormContact>;
 
 // The law for a model name. JKR with ω = 0 is exactly Hertz and is resolved to it (its scales would vanish).
-inline AnyContactLaw make_contact_law(NormalModel model, double work_of_adhesion) {
+// closed_form_jkr: a(δ) in closed form at every evaluation instead of from the contact's previous root.
+inline AnyContactLaw make_contact_law(NormalModel model, double work_of_adhesion, bool closed_form_jkr = false) {
   if (model == NormalModel::hertz || work_of_adhesion == 0.0) return HertzContact{};
+  if (closed_form_jkr) return JkrClosedFormContact{};
   return JkrContact{};
 }
 

@@ -21,7 +21,12 @@ struct NormalResult {
   double F_C = 0.0;        // adhesion scale entering the limits (0 for Hertz)
 };
 
-struct JkrNormal {
+// JKR with a(δ) solved from the contact's previous root (followed = true: jkr::contact_radius_root, what the
+// engine runs) or in closed form at every evaluation (followed = false: jkr::contact_radius_ratio and
+// F/F_C = 4x³ - 4x^(3/2), the arithmetic of the engine before 2026-12-18, kept for the checkpoints of that
+// time and to measure the Newton path against). The two agree within 1e-15 (tests/contact).
+template <bool followed>
+struct JkrNormalWith {
   static constexpr const char* name = "jkr";
 
   // The range beyond geometric contact over which a made contact persists (neighbour-search skin).
@@ -32,10 +37,15 @@ struct JkrNormal {
     NormalResult r;
     r.in_contact = was_in_contact ? delta >= -pc.delta_C : delta >= 0.0;
     if (!r.in_contact) return r;
-    r.root = jkr::contact_radius_root(delta / pc.delta_C, root_guess);
-    r.a_over_a0 = r.root * r.root;
+    if constexpr (followed) {
+      r.root = jkr::contact_radius_root(delta / pc.delta_C, root_guess);
+      r.a_over_a0 = r.root * r.root;
+      r.F_ne = pc.F_C * jkr::force_ratio_of_root(r.root);
+    } else {
+      r.a_over_a0 = jkr::contact_radius_ratio(delta / pc.delta_C);
+      r.F_ne = pc.F_C * jkr::force_ratio(r.a_over_a0);
+    }
     r.a = r.a_over_a0 * pc.a0;
-    r.F_ne = pc.F_C * jkr::force_ratio_of_root(r.root);
     r.F_C = pc.F_C;
     return r;
   }
@@ -45,6 +55,8 @@ struct JkrNormal {
     return pc.F_C * pc.delta_C * jkr::energy_ratio(jkr::contact_radius_ratio(delta / pc.delta_C));
   }
 };
+using JkrNormal = JkrNormalWith<true>;
+using JkrClosedFormNormal = JkrNormalWith<false>;
 
 struct HertzNormal {
   static constexpr const char* name = "hertz";

@@ -64,6 +64,9 @@ std::vector<Key> keys(SceneConfig& c) {
       {"run.checkpoint_interval", &r.checkpoint_interval, "wall seconds between checkpoints; 0 = none"},
       {"run.max_overlap", &r.max_overlap, "blow-up guard: largest overlap [r_p]"},
       {"run.energy_budget", &r.energy_budget, "account the energy budget: summary.json energy (costs ~30 % run time; docs/deposition.md)"},
+      {"run.jkr_solver", &r.jkr_solver,
+       "JKR a(delta): newton (from each contact's previous root) | closed (closed form at every evaluation, the "
+       "arithmetic before 2026-12-18; not part of a checkpoint's identity)"},
       {"run.stiffness_reduction", &r.stiffness_reduction,
        "k >= 1: run E/k with w/k^0.4, mu_f, xi_crit x k^0.4, twisting factor / k^0.2 (docs/parameters.md); 1 = off"},
   };
@@ -127,6 +130,12 @@ void walk(const toml::table& t, const std::string& prefix, const std::vector<Key
 
 }  // namespace
 
+bool SceneConfig::closed_form_jkr() const {
+  if (run.jkr_solver == "newton") return false;
+  if (run.jkr_solver == "closed") return true;
+  throw InputError("run.jkr_solver", "must be one of newton, closed, got '" + run.jkr_solver + "'");
+}
+
 ReleaseMode SceneConfig::release_mode() const {
   if (deposition.mode == "sequential") return ReleaseMode::sequential;
   if (deposition.mode == "stream") return ReleaseMode::stream;
@@ -175,6 +184,7 @@ void apply_override(SceneConfig& cfg, const std::string& assignment) {
 void resolve(SceneConfig& cfg) {
   (void)cfg.normal_model();
   (void)cfg.release_mode();
+  (void)cfg.closed_form_jkr();
   contact::validate(cfg.particle);
   contact::validate(cfg.material);
   auto& d = cfg.deposition;

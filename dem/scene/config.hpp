@@ -42,6 +42,7 @@ struct RunParams {
   double max_overlap = 0.5;           // blow-up guard: overlap above this × r_p stops the run
   double stiffness_reduction = 1.0;   // k: run E/k with the compensations of contact::reduce_stiffness (1 = off)
   bool energy_budget = false;         // account the energy budget (summary.json "energy"; +~30 % run time)
+  std::string jkr_solver = "newton";  // a(δ): newton (from each contact's previous root) | closed (closed form always)
 };
 
 struct SceneConfig {
@@ -53,6 +54,7 @@ struct SceneConfig {
 
   contact::NormalModel normal_model() const { return contact::parse_normal_model("contact.model", model); }
   ReleaseMode release_mode() const;
+  bool closed_form_jkr() const;  // run.jkr_solver == "closed" (throws InputError on another word than newton, closed)
 };
 
 // Reads a TOML scene file into cfg (keys not in the file keep their values). Throws InputError.

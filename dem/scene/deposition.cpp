@@ -71,7 +71,7 @@ Deposition::Deposition(const SceneConfig& cfg) : cfg_(cfg) {
   // The pair constants of the material actually run: E/k with the compensations (docs/parameters.md).
   const contact::Material m = contact::reduce_stiffness(cfg_.material, cfg_.run.stiffness_reduction);
   model_ = m.work_of_adhesion > 0.0 ? cfg_.normal_model() : contact::NormalModel::hertz;
-  law_ = contact::make_contact_law(model_, m.work_of_adhesion);
+  law_ = contact::make_contact_law(model_, m.work_of_adhesion, cfg_.closed_form_jkr());
   pp_ = contact::make_pair(m, cfg_.particle, cfg_.particle);
   pw_ = contact::make_plane_pair(m, cfg_.particle);
   const auto& d = cfg_.deposition;
@@ -1185,6 +1185,7 @@ std::string get_str(std::istream& in) {
 std::string identity(const SceneConfig& c) {
   nlohmann::json j = to_json(c);
   j["run"].erase("checkpoint_interval");
+  j["run"].erase("jkr_solver");  // the arithmetic of a(δ), not the scene: a checkpoint resumes under either
   return j.dump();
 }
 

@@ -10,5 +10,8 @@
 # The checkpoint belongs to data/rigid-turn-ad0.004.toml (written by `adem deposit --dry-run` with the keys
 # above); a change of the scene keys or of the checkpoint format makes --resume refuse it, and then the state
 # before the failure must be found again (it was the checkpoint of 2026-12-18 16:36 of that run).
+# The scene runs the closed-form a(δ) (run.jkr_solver = "closed"), the arithmetic of the engine that wrote the
+# checkpoint: with the Newton a(δ) of 2026-12-18 the path after the resume differs in the last bits, and an
+# engine without the fix no longer fails there (checked); with "closed" it fails as before (checked).
 # Usage: test_rigid_flight_turn.sh path/to/adem path/to/data
 exec "$(dirname "$0")/resume_regression.sh" "$1" "$2" rigid-turn-ad0.004 257.6437
