@@ -350,6 +350,10 @@ Matrix settings_matrix(bool quick) {
                             {stiffness_key + ("=" + num(k))},
                             false});
   if (quick) return m;
+  m.settings.push_back({"jkr-closed",
+                        "a(delta) in closed form at every evaluation (default: Newton from the previous root)",
+                        {"run.jkr_solver=closed"},
+                        false});
   m.settings.push_back(
       {"dt*0.5", "time-step fraction " + num(0.5 * f0), {"run.time_step_fraction=" + num(0.5 * f0)}, false});
   // No dt*3 or dt*4: from a fraction of about 0.12 of the shortest contact period on, some packings never come

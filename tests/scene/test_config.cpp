@@ -85,6 +85,9 @@ TEST_CASE("bad keys and values give one error naming the key and the range", "[c
   apply_override(c, "deposition.mode=fast");
   CHECK(error_of([&] { resolve(c); }).rfind("deposition.mode: must be one of sequential, stream", 0) == 0);
   c = SceneConfig{};
+  apply_override(c, "run.jkr_solver=fast");
+  CHECK(error_of([&] { resolve(c); }) == "run.jkr_solver: must be one of newton, closed, got 'fast'");
+  c = SceneConfig{};
   CHECK(error_of([&] { apply_override(c, "novalue"); }).rfind("set: expects key=value", 0) == 0);
   const auto bad = write("adem_scene_bad.toml", "[deposition]\ncount = 10\nspeed = 3\n");
   c = SceneConfig{};
