@@ -111,13 +111,20 @@ bool case_finished(const fs::path& out, int index) { return fs::exists(case_dir(
 bool case_finished(const fs::path& out, const SweepCase& c) {
   const fs::path dir = case_dir(out, c.index);
   if (!fs::exists(dir / "summary.json")) return false;
-  // A finished case is reused only if it ran this very scene: a changed plan must not pick up old results.
-  std::ifstream in(dir / "case.toml");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str() != scene::to_toml(c.config))
-    throw InputError("out", "case " + case_folder(c.index) + " in " + out.string() +
-                                " was run with a different scene (the plan changed): use a new --out or remove it");
+  // A finished case is reused only if it ran this very scene: a changed plan must not pick up old results. The
+  // scenes are compared as read back (scene::scene_identity), so a key this version added counts at its default
+  // and the checkpoint interval or the a(δ) arithmetic may differ.
+  const auto refuse = [&] {
+    return InputError("out", "case " + case_folder(c.index) + " in " + out.string() +
+                                 " was run with a different scene (the plan changed): use a new --out or remove it");
+  };
+  scene::SceneConfig ran;
+  try {
+    scene::load_toml(ran, dir / "case.toml");
+  } catch (const InputError&) {
+    throw refuse();
+  }
+  if (scene::scene_identity(ran) != scene::scene_identity(c.config)) throw refuse();
   return true;
 }
 

@@ -236,6 +236,13 @@ void resolve(SceneConfig& cfg) {
   }
 }
 
+std::string scene_identity(const SceneConfig& cfg) {
+  nlohmann::json j = to_json(cfg);
+  j["run"].erase("checkpoint_interval");
+  j["run"].erase("jkr_solver");  // the arithmetic of a(δ), not the scene
+  return j.dump();
+}
+
 nlohmann::json to_json(const SceneConfig& cfg) {
   SceneConfig copy = cfg;
   nlohmann::json j = nlohmann::json::object();

@@ -66,6 +66,10 @@ void resolve(SceneConfig& cfg);
 
 nlohmann::json to_json(const SceneConfig& cfg);
 std::string to_toml(const SceneConfig& cfg);
+// The scene a configuration describes, as one string (its JSON without the keys that only say how it is run:
+// run.checkpoint_interval and run.jkr_solver, which a resumed checkpoint or a rerun sweep may change). Keys
+// added by later versions compare at their defaults when read from an older file.
+std::string scene_identity(const SceneConfig& cfg);
 // Every key with its one-line description (for --help and the docs).
 std::vector<std::pair<std::string, std::string>> key_descriptions();
 

@@ -1181,13 +1181,9 @@ std::string get_str(std::istream& in) {
   in.read(s.data(), static_cast<std::streamsize>(n));
   return s;
 }
-// The configuration a checkpoint belongs to (without the checkpoint interval, which may change on resume).
-std::string identity(const SceneConfig& c) {
-  nlohmann::json j = to_json(c);
-  j["run"].erase("checkpoint_interval");
-  j["run"].erase("jkr_solver");  // the arithmetic of a(δ), not the scene: a checkpoint resumes under either
-  return j.dump();
-}
+// The configuration a checkpoint belongs to (scene_identity: the checkpoint interval and the a(δ) arithmetic
+// may change on resume).
+std::string identity(const SceneConfig& c) { return scene_identity(c); }
 
 }  // namespace
 

@@ -27,6 +27,11 @@ cp "$work/local/summary.csv" "$work/first.csv"
 grep -q "4 already finished, 0 to run" "$work/rerun.log" && ok || ko "rerun did not skip finished cases: $(head -1 "$work/rerun.log")"
 cmp -s "$work/first.csv" "$work/local/summary.csv" && ok || ko "rerun changed the merged table"
 
+# 2a. a case folder written by an earlier version (a key it did not have yet, another checkpoint interval): reused
+sed -i -e '/^jkr_solver = /d' -e 's/^checkpoint_interval = .*/checkpoint_interval = 60.0/' "$work/local/cases/0001/case.toml"
+"$adem" sweep --plan "$plans/smoke.toml" --out "$work/local" > "$work/older.log" 2>&1
+grep -q "4 already finished, 0 to run" "$work/older.log" && ok || ko "an older case folder was not reused: $(head -2 "$work/older.log")"
+
 # 2b. an edited plan on the same folder: refused, the old results untouched
 sed 's/"deposition.velocity" = 2.0/"deposition.velocity" = 1.5/' "$plans/smoke.toml" > "$work/edited.toml"
 if "$adem" sweep --plan "$work/edited.toml" --out "$work/local" > /dev/null 2> "$work/edited.err"; then
