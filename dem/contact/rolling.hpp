@@ -32,7 +32,9 @@ inline Result torque(double k_r, double eta_R, double xi_crit, double R, const V
   const Vec3 v_L = -R * omega_rel.cross(n);
   spring = rotate_into_tangent_plane(spring, n) + v_L * dt;
   Result r;
-  const double xi = spring.norm();
+  // Within the yield for certain (margin as in sliding.hpp): no square root on the common path.
+  const double xi2 = spring.squaredNorm();
+  const double xi = xi2 < xi_crit * xi_crit * (1.0 - 1e-12) ? 0.0 : std::sqrt(xi2);
   if (xi > xi_crit) {
     r.plastic = true;
     spring *= xi_crit / xi;

@@ -26,7 +26,11 @@ inline Result force(double k_T, double eta_T, double F_crit, const Vec3& n, cons
   spring = rotate_into_tangent_plane(spring, n) + v_slip * dt;
   Result r;
   r.force = -k_T * spring - eta_T * v_slip;
-  const double f = r.force.norm();
+  // |F| < F_crit for certain (the margin covers the rounding of both squares): no square root on the common path;
+  // otherwise the test on |F| itself, so the outcome is the same as comparing the norms every time.
+  const double f2 = r.force.squaredNorm();
+  if (f2 < F_crit * F_crit * (1.0 - 1e-12)) return r;
+  const double f = std::sqrt(f2);
   if (f >= F_crit && f > 0.0) {
     r.slipping = true;
     r.force *= F_crit / f;
