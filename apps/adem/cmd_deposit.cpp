@@ -32,6 +32,7 @@ struct DepositOptions {
   bool resume = false;
   bool quiet = false;
   double until = 0.0;  // 0 = no stop before the packing is at rest (or run.max_time)
+  double log_interval = 60.0;  // stderr not a terminal: a progress line every this many wall seconds (0 = none)
 };
 
 scene::SceneConfig build_config(const DepositOptions& o) {
@@ -58,6 +59,8 @@ void run_deposit(const DepositOptions& o) {
   if (o.out.empty()) throw InputError("out", "is required (the output directory)");
   if (!(std::isfinite(o.until) && o.until >= 0.0))
     throw InputError("until", "must be a simulated time >= 0 s (0 = run to the end)");
+  if (!(std::isfinite(o.log_interval) && o.log_interval >= 0.0))
+    throw InputError("log-interval", "must be a wall time >= 0 s (0 = no progress lines)");
   const fs::path dir = o.out;
   const fs::path ckpt = dir / "checkpoint.bin";
 
@@ -69,10 +72,21 @@ void run_deposit(const DepositOptions& o) {
   if (o.until > 0.0) dep.stop_at(o.until);
   fs::create_directories(dir);
   const bool tty = !o.quiet && ::isatty(STDERR_FILENO);
+  // A log (batch job, redirected stderr) gets a plain line now and then instead of the rewritten one.
+  const bool log = !o.quiet && !tty && o.log_interval > 0.0;
   const auto wall0 = std::chrono::steady_clock::now();
+  double last_log = 0.0;
   auto progress = [&](const scene::Progress& p) {
-    if (!tty) return;
+    if (!tty && !log) return;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (log) {
+      if (wall - last_log < o.log_interval) return;
+      last_log = wall;
+      std::fprintf(stderr, "adem: progress: released %lld/%lld  t = %.6g s  active %lld  asleep %lld  wall %.0f s\n",
+                   static_cast<long long>(p.released), static_cast<long long>(p.total), p.time,
+                   static_cast<long long>(p.active), static_cast<long long>(p.sleeping), wall);
+      return;
+    }
     const double rate = wall > 0 ? static_cast<double>(p.released) / wall : 0.0;
     const double eta = rate > 0 ? static_cast<double>(p.total - p.released) / rate : 0.0;
     std::fprintf(stderr, "\r  released %lld/%lld  t = %.4g s  active %lld  asleep %lld  %.0f/s  ETA %.0f s   ",
@@ -112,6 +126,8 @@ void register_deposit(CLI::App& app) {
   c->add_flag("--list-keys", o->list_keys, "List every scene key with its meaning");
   c->add_flag("--resume", o->resume, "Continue from OUT/checkpoint.bin (written with run.checkpoint_interval)");
   c->add_flag("--quiet", o->quiet, "No progress line and no summary on the terminal");
+  c->add_option("--log-interval", o->log_interval,
+                "When stderr is not a terminal: a progress line every S wall seconds (default 60; 0 = none)");
   c->add_option("--until", o->until,
                 "Stop once the simulated time passes T [s], at rest or not (e.g. to take a resumed run to a moment)");
   c->callback([o] { run_deposit(*o); });

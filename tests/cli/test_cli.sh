@@ -63,6 +63,17 @@ expect_deposit_error "unstable time step"   --set run.time_step_fraction=0.9
 expect_deposit_error "resume without checkpoint" --set deposition.count=5 --resume
 expect_deposit_error "negative --until"    --set deposition.count=5 --until -1
 expect_deposit_error "NaN --until"         --set deposition.count=5 --until nan
+expect_deposit_error "negative --log-interval" --set deposition.count=5 --log-interval -1
+expect_deposit_error "jkr solver not known" --set run.jkr_solver=fast
+
+# stderr not a terminal: plain progress lines every --log-interval seconds (case a takes ~2 s; one every 0.5 s)
+"$adem" deposit --log-interval 0.4 --out "$work/logged" >/dev/null 2>"$work/logged.err"
+logged=$(grep -c "^adem: progress: released [0-9]*/1000 " "$work/logged.err")
+if [ "$logged" -ge 1 ] && [ "$(grep -vc "^adem: progress:" "$work/logged.err")" = 0 ]; then passed=$((passed+1)); else
+  echo "FAIL: expected progress lines (and nothing else) on a redirected stderr: $(head -3 "$work/logged.err")"; fail=$((fail+1)); fi
+"$adem" deposit --set deposition.count=300 --log-interval 0.4 --quiet --out "$work/logged" >/dev/null 2>"$work/quiet.err"
+if [ ! -s "$work/quiet.err" ]; then passed=$((passed+1)); else
+  echo "FAIL: --quiet still printed: $(head -2 "$work/quiet.err")"; fail=$((fail+1)); fi
 
 # good input writes the files
 if "$adem" contact curve --out "$work/c.csv" >/dev/null && [ "$(head -1 "$work/c.csv" | cut -c1-14)" = "branch,delta_m" ] \
