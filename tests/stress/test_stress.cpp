@@ -14,19 +14,13 @@
 #include "analysis/structure.hpp"
 #include "dem/scene/config.hpp"
 #include "dem/scene/deposition.hpp"
+#include "tests/support/scenes.hpp"
 
 using namespace adem;
 using namespace adem::scene;
+using adem::test::make_scene;
 
 namespace {
-
-SceneConfig make_scene(const std::vector<std::string>& sets) {
-  SceneConfig cfg;
-  cfg.run.energy_budget = true;  // (whatever the default)
-  for (const auto& s : sets) apply_override(cfg, s);
-  resolve(cfg);
-  return cfg;
-}
 
 double volume_fraction(const Deposition& dep) {
   analysis::Packing p;
