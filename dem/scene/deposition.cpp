@@ -257,41 +257,16 @@ void Deposition::schedule_against_flights(std::uint32_t i) {
   p_.flight_wake[i] = time_ + std::min(tau, other.horizon);
 }
 
-// Other flights: gravity cancels between two flights, so their separation d(t) = d0 + Δv·t is a straight line;
-// the flight ends when |d| could reach r + r_k + skin while they approach (exact for the nearest image d0). A
-// rigid flight counts as its bounding sphere about its centre of mass, which is on a parabola too.
-// The box is periodic: the line also passes the other images of k, at d0 + (mL, nL, 0). Each of them is at
-// least L - |d0_xy| away in the plane (|(mL, nL)| >= L), so none can come within reach before the horizon
-// (L - |d0_xy| - D)/|Δv_xy|. Beyond it the flight is not landed but rescheduled (flight_recheck): a long
-// rebound among other rebounds crosses the box many times.
-// Two single spheres already within reach but separating only move apart. A rigid body's bounding sphere does
-// not: its members turn about the centre of mass, so a member can close on the other flight while the centres
-// separate. When either is rigid, being within reach ends the flight whatever the centres do (found on an
-// Ad = 0.004 run: a dimer turned onto a single flight beside it, 0.52 r_p of overlap at landing).
-Deposition::FlightReach Deposition::reach_of_flights(const Vec3& x, const Vec3& v, double r, std::int64_t self_single,
-                                                     std::int64_t self_rigid) const {
-  FlightReach out{inf, inf};
+// Other flights (flight_reach.hpp): the earliest reach over every other flight, single or rigid (a rigid flight
+// counts as its bounding sphere about its centre of mass, which is on a parabola too), and the nearest
+// periodic-image horizon.
+FlightReach Deposition::reach_of_flights(const Vec3& x, const Vec3& v, double r, std::int64_t self_single,
+                                         std::int64_t self_rigid) const {
+  FlightReach out;
   auto against = [&](const Vec3& xk, const Vec3& vk, double rk, bool rotating) {
-    const Vec3 d0 = min_image(xk - x);
-    const Vec3 dv = vk - v;
-    const double D = r + rk + skin_;
-    const double dv_xy = std::sqrt(dv.x() * dv.x() + dv.y() * dv.y());
-    if (dv_xy > 0.0)
-      out.horizon =
-          std::min(out.horizon, std::max(0.0, (L_ - std::sqrt(d0.x() * d0.x() + d0.y() * d0.y()) - D) / dv_xy));
-    const double a = dv.squaredNorm(), b = 2.0 * d0.dot(dv), c = d0.squaredNorm() - D * D;
-    if (rotating && c <= 0.0) {
-      out.tau = 0.0;
-      return;
-    }
-    if (b >= 0.0 || a == 0.0) return;  // separating from the nearest image, or relatively at rest
-    if (c <= 0.0) {
-      out.tau = 0.0;
-      return;
-    }
-    const double disc = b * b - 4.0 * a * c;
-    if (disc < 0.0) return;  // passes by
-    out.tau = std::min(out.tau, (-b - std::sqrt(disc)) / (2.0 * a));
+    const FlightReach k = reach_between(min_image(xk - x), vk - v, r + rk + skin_, L_, rotating);
+    out.tau = std::min(out.tau, k.tau);
+    out.horizon = std::min(out.horizon, k.horizon);
   };
   const bool self_rotating = self_rigid >= 0;
   for (std::uint32_t k : flying_)

@@ -37,6 +37,7 @@
 #include "dem/core/rigid_body.hpp"
 #include "dem/scene/config.hpp"
 #include "dem/scene/energy.hpp"
+#include "dem/scene/flight_reach.hpp"
 
 namespace adem::scene {
 
@@ -144,9 +145,6 @@ class Deposition {
   double gap_to_obstacles(std::uint32_t i, const Vec3& x, const std::vector<std::uint32_t>* exclude = nullptr) const;
   // The earliest time a body (centre x, velocity v, bounding radius r) could reach another flight, and the
   // periodic-image horizon of that answer (schedule_flight explains both); self_single / self_rigid: itself.
-  struct FlightReach {
-    double tau, horizon;
-  };
   FlightReach reach_of_flights(const Vec3& x, const Vec3& v, double r, std::int64_t self_single,
                                std::int64_t self_rigid) const;
   // rigid flights of free bound clusters
