@@ -28,7 +28,7 @@ TEST_CASE("flight reach: an oblique pass at impact parameter b reaches only if b
   CHECK(std::isinf(reach_between(Vec3(x0, 3.1e-6, 0), Vec3(-u, 0, 0), D, 1.0, false).tau));  // passes by
 }
 
-TEST_CASE("flight reach: separating or at rest, two spheres never reach; within reach and closing, now", "[flight]") {
+TEST_CASE("flight reach: separating or at rest two spheres never reach, within reach and closing they reach now", "[flight]") {
   CHECK(std::isinf(reach_between(Vec3(10e-6, 0, 0), Vec3(2.0, 0, 0), 3e-6, 1.0, false).tau));
   CHECK(std::isinf(reach_between(Vec3(10e-6, 0, 0), Vec3(0, 0, 0), 3e-6, 1.0, false).tau));
   CHECK(std::isinf(reach_between(Vec3(10e-6, 0, 0), Vec3(0, 0, 0), 3e-6, 1.0, false).horizon));  // no drift
