@@ -1156,9 +1156,6 @@ std::string get_str(std::istream& in) {
   in.read(s.data(), static_cast<std::streamsize>(n));
   return s;
 }
-// The configuration a checkpoint belongs to (scene_identity: the checkpoint interval and the a(δ) arithmetic
-// may change on resume).
-std::string identity(const SceneConfig& c) { return scene_identity(c); }
 
 }  // namespace
 
@@ -1166,7 +1163,7 @@ void Deposition::save(const std::filesystem::path& file) const {
   if (!rigid_.empty()) throw std::logic_error("Deposition::save: a rigid flight is under way (land them first)");
   io::write_atomically(file, [&](std::ostream& o) {
     o.write(magic, sizeof magic);
-    put_str(o, identity(cfg_));
+    put_str(o, scene_identity(cfg_));  // the scene it belongs to (checkpoint interval and a(δ) arithmetic aside)
     put(o, time_);
     put(o, next_release_time_);
     put(o, next_release_);
@@ -1215,7 +1212,7 @@ void Deposition::load(const std::filesystem::path& file) {
     get(in, old);
     r = old.upgraded();
   };
-  if (get_str(in) != identity(cfg_))
+  if (get_str(in) != scene_identity(cfg_))
     throw InputError("resume", "the checkpoint " + file.string() + " belongs to a different scene configuration");
   get(in, time_);
   get(in, next_release_time_);
