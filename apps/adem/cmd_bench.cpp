@@ -380,6 +380,44 @@ Matrix settings_matrix(bool quick) {
   return m;
 }
 
+// The rebounding regime: what the sticking scene of `settings` cannot measure. Case e's material and speed
+// (r_p = 10 µm, U0 = 1.118 m/s, ω = 30 mJ/m², Ad = 0.96; Table 3), where most impacts rebound and a packing's φ and
+// Z depend on the restitution; the same narrow box (N = 50, L = 10 r_p) and low release height. The reference is
+// converged in the time step (half the default fraction) with the skips on: a full reference here (sleep off:
+// every settled particle integrated through rebound flights of tenths of a second) costs more than 10 minutes per
+// seed, and what the skips cost is the `settings` matrix's measurement. The rows are the settings that change the
+// collision itself (the time step, the reduced stiffness). The packings of one seed diverge completely after the
+// first rebounds, so φ and Z are ensemble means: at N = 50 one packing scatters by σ_φ ≈ 0.05, σ_Z ≈ 0.25, and
+// 512 seeds bring the standard error of a difference to ≈ 0.0025 in φ and 0.015 in Z, half the goals.
+Matrix rebound_matrix(bool quick) {
+  Matrix m;
+  const scene::SceneConfig defaults;
+  const double f0 = defaults.run.time_step_fraction;
+  auto num = [](double v) {
+    std::ostringstream os;
+    os.precision(17);
+    os << v;
+    return os.str();
+  };
+  const double r = 10.0 * defaults.particle.radius;  // 10 µm
+  m.scene = {"particle.radius=" + num(r), "deposition.velocity=1.118",
+             "deposition.count=" + std::to_string(quick ? 24 : 50), "deposition.box_length=" + num(10.0 * r),
+             "deposition.release_height=" + num(4.0 * r)};
+  m.reference = {"run.time_step_fraction=" + num(0.5 * f0)};
+  m.seeds = quick ? 2 : 512;
+  m.case_a = false;
+  m.settings.push_back({"default", "sleep + analytic flight, dt fraction " + num(f0), {}, true});
+  if (!quick)
+    m.settings.push_back(
+        {"dt*1.5", "time-step fraction " + num(1.5 * f0), {"run.time_step_fraction=" + num(1.5 * f0)}, false});
+  m.settings.push_back(
+      {"dt*2", "time-step fraction " + num(2 * f0), {"run.time_step_fraction=" + num(2 * f0)}, false});
+  if (has_stiffness_key())
+    m.settings.push_back({"stiffness/10", "E/10 with the rescaling rule of " + stiffness_key,
+                          {stiffness_key + "=10"}, false});
+  return m;
+}
+
 // "@sleep_time=k": run.sleep_time = k × the slowest ringing period of the scene (the default is 2 of them).
 std::vector<std::string> expand(const scene::SceneConfig& base, const std::vector<std::string>& sets) {
   std::vector<std::string> out;
@@ -416,12 +454,13 @@ std::string fmt(const char* f, double v) {
 
 void run_bench(const BenchOptions& o) {
   if (o.out.empty()) throw InputError("out", "is required (the output directory)");
-  if (o.matrix != "settings")
-    throw InputError("matrix", "unknown matrix '" + o.matrix + "' (allowed: settings; scaling is bench/scaling.sh)");
-  if (o.seeds != -1 && (o.seeds < 1 || o.seeds > 200))
-    throw InputError("seeds", "must be in [1, 200], got " + std::to_string(o.seeds));
+  if (o.matrix != "settings" && o.matrix != "rebound")
+    throw InputError("matrix",
+                     "unknown matrix '" + o.matrix + "' (allowed: settings, rebound; scaling is bench/scaling.sh)");
+  if (o.seeds != -1 && (o.seeds < 1 || o.seeds > 2000))
+    throw InputError("seeds", "must be in [1, 2000], got " + std::to_string(o.seeds));
   if (o.jobs < 1 || o.jobs > 64) throw InputError("jobs", "must be in [1, 64], got " + std::to_string(o.jobs));
-  Matrix m = settings_matrix(o.quick);
+  Matrix m = o.matrix == "rebound" ? rebound_matrix(o.quick) : settings_matrix(o.quick);
   if (o.seeds > 0) m.seeds = o.seeds;
 
   scene::SceneConfig base;
@@ -667,7 +706,8 @@ void run_bench(const BenchOptions& o) {
   line("reference", out["reference"], true);
   for (const auto& s : out["settings"]) line(s["name"].get<std::string>(), s, false);
   std::ostringstream doc;
-  doc << "# adem bench (" << (o.quick ? "quick" : "full") << ", " << m.seeds << " seeds)\n\n";
+  doc << "# adem bench (matrix " << o.matrix << ", " << (o.quick ? "quick" : "full") << ", " << m.seeds
+      << " seeds)\n\n";
   doc << "Scene overrides:";
   for (const auto& s : out["scene_overrides"]) doc << " `" << s.get<std::string>() << "`";
   doc << "; reference:";
@@ -695,9 +735,11 @@ void register_bench(CLI::App& app) {
   CLI::App* c =
       app.add_subcommand("bench", "Run time against error: a matrix of engine settings vs a full reference");
   c->add_flag("--quick", o->quick, "A tiny scene, 2 seeds, 7 settings (about a minute)");
-  c->add_option("--seeds", o->seeds, "Seeds 1..N per setting (default 64; quick 2)");
+  c->add_option("--seeds", o->seeds, "Seeds 1..N per setting (default 64, rebound 512; quick 2)");
   c->add_option("--jobs", o->jobs, "Runs side by side, one thread each (default 2)");
-  c->add_option("--matrix", o->matrix, "Matrix: settings (the scaling study is bench/scaling.sh)");
+  c->add_option("--matrix", o->matrix,
+                "Matrix: settings (sticking scene, every skip) or rebound (rebounding scene, time step and "
+                "stiffness; the scaling study is bench/scaling.sh)");
   c->add_option("--set", o->sets, "Override a key of the bench scene: --set deposition.count=60 (repeatable)");
   c->add_option("--out", o->out, "Output directory: bench.json, bench.md, reference/ (cached reference runs)");
   c->add_flag("--quiet", o->quiet, "No per-run progress lines on stderr");

@@ -94,3 +94,30 @@ TEST_CASE("adem bench --quick: table, reference, Pareto front", "[bench]") {
   CHECK(defaults == 1);
   CHECK(front >= 1);
 }
+
+TEST_CASE("adem bench --matrix rebound --quick: the rebounding scene against a converged step", "[bench]") {
+  const fs::path dir = fs::path(ADEM_BENCH_WORK) / "rebound";
+  fs::remove_all(dir);
+  REQUIRE(run("bench --matrix rebound --quick --out " + dir.string()) == 0);
+  std::ifstream in(dir / "bench.json");
+  const json b = json::parse(in);
+  CHECK(b.at("matrix") == "rebound");
+  // Case e's particle and speed (Table 3: r_p = 10 µm, U0 = 1.118 m/s).
+  CHECK(b.at("scene").at("particle").at("radius").get<double>() == Approx(1e-5).epsilon(1e-12));
+  CHECK(b.at("scene").at("deposition").at("velocity").get<double>() == Approx(1.118).epsilon(1e-12));
+  // The reference keeps the skips (a full run of this regime is unaffordable) and halves the step.
+  const json& ref = b.at("reference");
+  CHECK(ref.at("skip_factor").get<double>() > 10.0);
+  CHECK(ref.at("converged").get<bool>());
+  const json& rows = b.at("settings");
+  std::vector<std::string> names;
+  for (const auto& r : rows) {
+    names.push_back(r.at("name").get<std::string>());
+    CHECK(r.at("collision_error").at("max_abs_delta_restitution").get<double>() >= 0.0);
+  }
+  CHECK(names == std::vector<std::string>{"default", "dt*2", "stiffness/10"});
+  CHECK(rows.at(0).at("default").get<bool>());
+  // The step's collision error grows with the step: dt*2 restitutes worse than the defaults.
+  CHECK(rows.at(1).at("collision_error").at("max_abs_delta_restitution").get<double>() >
+        rows.at(0).at("collision_error").at("max_abs_delta_restitution").get<double>());
+}
