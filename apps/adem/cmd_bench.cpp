@@ -60,6 +60,9 @@ using nlohmann::json;
 // Accuracy goals: the error-score units (the bench's acceptance: |Δφ| < 0.005, |ΔZ| < 0.05).
 constexpr double phi_goal = 0.005;
 constexpr double z_goal = 0.05;
+// The collision's goal: the restitution of a head-on impact within 2 % (relative) of the converged one, the
+// tolerance `adem validate` holds the restitution law to (validation/cases.cpp, collisions; DESIGN §1.2).
+constexpr double restitution_goal = 0.02;
 // The scene key of the reduced-stiffness rule (E/k with the compensating rescaling); rows only if it exists.
 const std::string stiffness_key = "run.stiffness_reduction";
 bool has_stiffness_key() {
@@ -196,8 +199,9 @@ std::vector<RunResult> run_parallel(const std::vector<int>& items, int jobs, Fn 
 // rebounding collisions (Ad < 1) never reaches φ or Z. The collision error of a setting is the largest change of
 // the head-on sphere–sphere restitution over impact speeds of the paper's range that rebound (2–10 m/s), with the
 // setting's material (after the reduced-stiffness rule) and time-step fraction, against the unreduced material at
-// a fraction of 0.0025 (within 4e-4 of the result at half that). Reported beside the packing errors, not part of
-// the error score.
+// a fraction of 0.0025 (within 4e-4 of the result at half that). Reported beside the packing errors; the second
+// score (error_score_with_collision) adds its relative size in units of restitution_goal, and the second front
+// is taken on it.
 constexpr double collision_speeds[] = {2.0, 3.0, 5.0, 10.0};
 json collision_error(const scene::SceneConfig& c) {
   auto setup = [&](const contact::Material& m, double fraction) {
@@ -212,13 +216,16 @@ json collision_error(const scene::SceneConfig& c) {
                                        c.run.time_step_fraction);
   const twobody::PairSetup converged = setup(c.material, 0.0025);
   json per_speed = json::array();
-  double worst = 0.0;
+  double worst = 0.0, worst_relative = 0.0;
   for (double v : collision_speeds) {
     const double e = twobody::collide(run, v).restitution, e0 = twobody::collide(converged, v).restitution;
     per_speed.push_back({{"speed", v}, {"restitution", e}, {"converged", e0}});
     worst = std::max(worst, std::abs(e - e0));
+    worst_relative = std::max(worst_relative, std::abs(e - e0) / e0);
   }
-  return {{"max_abs_delta_restitution", worst}, {"speeds", per_speed}};
+  return {{"max_abs_delta_restitution", worst},
+          {"max_relative_delta_restitution", worst_relative},
+          {"speeds", per_speed}};
 }
 
 struct Stat {
@@ -354,6 +361,8 @@ Matrix settings_matrix(bool quick) {
                         "a(delta) in closed form at every evaluation (default: Newton from the previous root)",
                         {"run.jkr_solver=closed"},
                         false});
+  m.settings.push_back(
+      {"dt*1.5", "time-step fraction " + num(1.5 * f0), {"run.time_step_fraction=" + num(1.5 * f0)}, false});
   m.settings.push_back(
       {"dt*0.5", "time-step fraction " + num(0.5 * f0), {"run.time_step_fraction=" + num(0.5 * f0)}, false});
   // No dt*3 or dt*4: from a fraction of about 0.12 of the shortest contact period on, some packings never come
@@ -591,20 +600,25 @@ void run_bench(const BenchOptions& o) {
     for (const auto& st : row.setting->sets) scene::apply_override(c, st);
     scene::resolve(c);
     row.summary["collision_error"] = collision_error(c);
+    row.summary["error_score_with_collision"] =
+        std::max(row.summary["error_score"].get<double>(),
+                 row.summary["collision_error"]["max_relative_delta_restitution"].get<double>() / restitution_goal);
   }
   const json ref_summary = summarise(ref);
 
-  // Pareto front in (mean CPU time, error score).
-  auto dominates = [](const json& a, const json& b) {
-    const double wa = a["cpu_time_s"].get<double>(), wb = b["cpu_time_s"].get<double>();
-    const double ea = a["error_score"].get<double>(), eb = b["error_score"].get<double>();
-    return wa <= wb && ea <= eb && (wa < wb || ea < eb);
-  };
-  for (auto& row : rows) {
-    bool dominated = false;
-    for (const auto& other : rows)
-      if (&other != &row && dominates(other.summary, row.summary)) dominated = true;
-    row.summary["pareto"] = !dominated;
+  // Pareto fronts in (mean CPU time, error score): on the packing errors alone, and with the collision error.
+  for (const char* score : {"error_score", "error_score_with_collision"}) {
+    auto dominates = [score](const json& a, const json& b) {
+      const double wa = a["cpu_time_s"].get<double>(), wb = b["cpu_time_s"].get<double>();
+      const double ea = a[score].get<double>(), eb = b[score].get<double>();
+      return wa <= wb && ea <= eb && (wa < wb || ea < eb);
+    };
+    for (auto& row : rows) {
+      bool dominated = false;
+      for (const auto& other : rows)
+        if (&other != &row && dominates(other.summary, row.summary)) dominated = true;
+      row.summary[std::string(score) == "error_score" ? "pareto" : "pareto_with_collision"] = !dominated;
+    }
   }
 
   // The paper's case a at N = 1000 with the defaults: the skip factor against a full run (whose work is counted,
@@ -650,8 +664,11 @@ void run_bench(const BenchOptions& o) {
   out["error_definition"] =
       "delta = mean over seeds (setting) - mean over seeds (reference), standard error from the seed spread; "
       "mean_paired_abs_delta = mean over seeds of |setting - reference| for the same seed; force tails fitted to "
-      "the samples pooled over seeds; error_score = max(|delta phi|/0.005, |delta Z|/0.05)";
-  out["goals"] = {{"volume_fraction", phi_goal}, {"coordination_number", z_goal}};
+      "the samples pooled over seeds; error_score = max(|delta phi|/0.005, |delta Z|/0.05); "
+      "error_score_with_collision = max(error_score, max relative |delta e| over 2-10 m/s / 0.02)";
+  out["goals"] = {{"volume_fraction", phi_goal},
+                  {"coordination_number", z_goal},
+                  {"relative_restitution", restitution_goal}};
   out["reference"] = ref_summary;
   out["reference"]["normal_force_tails"] = ref_normal;
   out["not_applicable"] = {
@@ -677,8 +694,8 @@ void run_bench(const BenchOptions& o) {
   std::ostringstream md;
   md << "| setting | cpu s | wall s | steps | integrated | skipped | skip × | φ | Δφ ± se [paired se] | Z | ΔZ ± se "
         "[paired se] | Δ var Z | Δθ_n | "
-        "Δβ_n | Δe (2–10 m/s) | Pareto | default |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "Δβ_n | Δe (2–10 m/s) | score | score with Δe | Pareto | Pareto with Δe | default |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto line = [&](const std::string& name, const json& s, bool is_ref) {
     const auto& ph = s["volume_fraction"];
     const auto& zz = s["coordination_number"];
@@ -686,7 +703,7 @@ void run_bench(const BenchOptions& o) {
       const auto& e = s["normal_force_tail_error"];
       return e.contains(k) ? fmt("%+.3f", e[k]["delta"].get<double>()) : std::string(is_ref ? "0" : "n/a");
     };
-    md << "| " << name << " | " << fmt("%.2f", s["cpu_time_s"].get<double>()) << " | "
+    md << "| " << name << " | " << fmt("%.3f", s["cpu_time_s"].get<double>()) << " | "
        << fmt("%.2f", s["wall_time_s"].get<double>()) << " | " << fmt("%.3g", s["steps"].get<double>()) << " | "
        << fmt("%.3g", s["particle_steps_integrated"].get<double>()) << " | "
        << fmt("%.3g", s["particle_steps_skipped"].get<double>()) << " | "
@@ -700,7 +717,10 @@ void run_bench(const BenchOptions& o) {
        << tail("beta") << " | "
        << (s.contains("collision_error") ? fmt("%.4f", s["collision_error"]["max_abs_delta_restitution"].get<double>())
                                          : std::string("-"))
-       << " | " << (is_ref ? "ref" : (s["pareto"].get<bool>() ? "**P**" : "")) << " | "
+       << " | " << (is_ref ? std::string("-") : fmt("%.2f", s["error_score"].get<double>())) << " | "
+       << (is_ref ? std::string("-") : fmt("%.2f", s["error_score_with_collision"].get<double>())) << " | "
+       << (is_ref ? "ref" : (s["pareto"].get<bool>() ? "**P**" : "")) << " | "
+       << (is_ref ? "ref" : (s["pareto_with_collision"].get<bool>() ? "**P**" : "")) << " | "
        << (s.value("default", false) ? "**D**" : "") << " |\n";
   };
   line("reference", out["reference"], true);
@@ -713,7 +733,7 @@ void run_bench(const BenchOptions& o) {
   doc << "; reference:";
   for (const auto& s : m.reference) doc << " `" << s << "`";
   doc << ".\n\nError: " << out["error_definition"].get<std::string>() << ". P = on the Pareto front of (CPU time, "
-      << "error score); D = the defaults. Threads: not applicable (one core). Reduced stiffness: "
+      << "error score), on the packing errors alone and with the collision error; D = the defaults. Threads: not applicable (one core). Reduced stiffness: "
       << out["not_applicable"]["reduced_stiffness"].get<std::string>() << ".\n\n";
   doc << md.str();
   if (!case_a.is_null())

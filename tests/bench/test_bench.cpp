@@ -16,9 +16,9 @@ int run(const std::string& args) {
   return std::system(cmd.c_str());
 }
 
-bool dominates(const json& a, const json& b) {
+bool dominates(const json& a, const json& b, const char* score = "error_score") {
   const double wa = a.at("cpu_time_s").get<double>(), wb = b.at("cpu_time_s").get<double>();
-  const double ea = a.at("error_score").get<double>(), eb = b.at("error_score").get<double>();
+  const double ea = a.at(score).get<double>(), eb = b.at(score).get<double>();
   return wa <= wb && ea <= eb && (wa < wb || ea < eb);
 }
 
@@ -90,6 +90,14 @@ TEST_CASE("adem bench --quick: table, reference, Pareto front", "[bench]") {
       if (&o != &r && dominates(o, r)) dominated = true;
     CHECK(r.at("pareto").get<bool>() == !dominated);
     if (r.at("pareto").get<bool>()) ++front;
+    // The second score adds the collision error in units of the 2 % restitution goal.
+    const double with_collision = std::max(
+        score, r.at("collision_error").at("max_relative_delta_restitution").get<double>() / 0.02);
+    CHECK(r.at("error_score_with_collision").get<double>() == Approx(with_collision));
+    bool dominated_with_collision = false;
+    for (const auto& o : rows)
+      if (&o != &r && dominates(o, r, "error_score_with_collision")) dominated_with_collision = true;
+    CHECK(r.at("pareto_with_collision").get<bool>() == !dominated_with_collision);
   }
   CHECK(defaults == 1);
   CHECK(front >= 1);
