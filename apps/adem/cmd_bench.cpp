@@ -461,21 +461,21 @@ std::string fmt(const char* f, double v) {
 
 // ---------------------------------------------------------------------------------------------------------------
 
-void run_bench(const BenchOptions& o) {
-  if (o.out.empty()) throw InputError("out", "is required (the output directory)");
-  if (o.matrix != "settings" && o.matrix != "rebound")
-    throw InputError("matrix",
-                     "unknown matrix '" + o.matrix + "' (allowed: settings, rebound; scaling is bench/scaling.sh)");
-  if (o.seeds != -1 && (o.seeds < 1 || o.seeds > 2000))
-    throw InputError("seeds", "must be in [1, 2000], got " + std::to_string(o.seeds));
-  if (o.jobs < 1 || o.jobs > 64) throw InputError("jobs", "must be in [1, 64], got " + std::to_string(o.jobs));
-  Matrix m = o.matrix == "rebound" ? rebound_matrix(o.quick) : settings_matrix(o.quick);
-  if (o.seeds > 0) m.seeds = o.seeds;
-
+// A matrix with its scene, validated (every setting and the reference build a Deposition) before any run or output.
+struct Prepared {
+  std::string name;
+  Matrix m;
   scene::SceneConfig base;
+};
+
+Prepared prepare(const BenchOptions& o, const std::string& name) {
+  Prepared p{name, name == "rebound" ? rebound_matrix(o.quick) : settings_matrix(o.quick), {}};
+  Matrix& m = p.m;
+  scene::SceneConfig& base = p.base;
+  if (o.seeds > 0) m.seeds = o.seeds;
   for (const auto& s : m.scene) scene::apply_override(base, s);
   for (const auto& s : o.sets) scene::apply_override(base, s);
-  {  // validate the scene and every setting once, before any run or output
+  {
     scene::SceneConfig probe = base;
     scene::resolve(probe);
     for (auto& st : m.settings) {
@@ -490,7 +490,13 @@ void run_bench(const BenchOptions& o) {
     scene::resolve(c);
     const scene::Deposition d(c);
   }
-  const fs::path dir = o.out;
+  return p;
+}
+
+// Runs one matrix into DIR (bench.json, bench.md, reference/) and returns bench.json's content.
+json run_matrix(const BenchOptions& o, Prepared& p, const fs::path& dir) {
+  Matrix& m = p.m;
+  const scene::SceneConfig& base = p.base;
   fs::create_directories(dir);
   std::mutex say_mutex;  // progress lines come from the worker threads
   auto say = [&](const std::string& line) {
@@ -654,7 +660,7 @@ void run_bench(const BenchOptions& o) {
   json out;
   out["version"] = ADEM_VERSION;
   out["git_revision"] = ADEM_GIT_REVISION;
-  out["matrix"] = o.matrix;
+  out["matrix"] = p.name;
   out["quick"] = o.quick;
   out["seeds"] = m.seeds;
   out["scene"] = scene::to_json(resolved);
@@ -726,7 +732,7 @@ void run_bench(const BenchOptions& o) {
   line("reference", out["reference"], true);
   for (const auto& s : out["settings"]) line(s["name"].get<std::string>(), s, false);
   std::ostringstream doc;
-  doc << "# adem bench (matrix " << o.matrix << ", " << (o.quick ? "quick" : "full") << ", " << m.seeds
+  doc << "# adem bench (matrix " << p.name << ", " << (o.quick ? "quick" : "full") << ", " << m.seeds
       << " seeds)\n\n";
   doc << "Scene overrides:";
   for (const auto& s : out["scene_overrides"]) doc << " `" << s.get<std::string>() << "`";
@@ -748,6 +754,87 @@ void run_bench(const BenchOptions& o) {
   io::write_text_atomically(dir / "bench.md", doc.str());
   std::cout << doc.str();
   std::printf("wrote %s/{bench.json,bench.md}\n", dir.c_str());
+  return out;
+}
+
+// `--matrix both`: the sticking and the rebounding matrix, and one front over the settings both have. A setting's
+// combined score is the larger of its two scores with the collision error (each scene's packing errors, and the
+// restitution of its material), its cost the sum of its mean CPU times in the two scenes: the defaults must be
+// accurate where impacts stick and where they rebound.
+void write_combined(const json& sticking, const json& rebound, const fs::path& dir) {
+  struct Entry {
+    std::string name;
+    double cpu, score, score_sticking, score_rebound;
+    bool is_default;
+    bool pareto = false;
+  };
+  std::vector<Entry> entries;
+  for (const auto& a : sticking["settings"])
+    for (const auto& b : rebound["settings"])
+      if (a["name"] == b["name"]) {
+        const double sa = a["error_score_with_collision"].get<double>();
+        const double sb = b["error_score_with_collision"].get<double>();
+        entries.push_back({a["name"].get<std::string>(), a["cpu_time_s"].get<double>() + b["cpu_time_s"].get<double>(),
+                           std::max(sa, sb), sa, sb, a["default"].get<bool>()});
+      }
+  for (auto& e : entries) {
+    bool dominated = false;
+    for (const auto& f : entries)
+      if (&f != &e && f.cpu <= e.cpu && f.score <= e.score && (f.cpu < e.cpu || f.score < e.score)) dominated = true;
+    e.pareto = !dominated;
+  }
+  json out;
+  out["version"] = ADEM_VERSION;
+  out["git_revision"] = ADEM_GIT_REVISION;
+  out["matrix"] = "both";
+  out["definition"] =
+      "settings run in both matrices; cpu_time_s = sum of the mean CPU times per run in the two scenes; "
+      "error_score = max of the two error_score_with_collision";
+  json rows = json::array();
+  std::ostringstream md;
+  md << "# adem bench (matrices settings and rebound: the combined front)\n\n"
+     << "Settings run in both scenes. Cost: the sum of the mean CPU times per run in the two scenes; score: the "
+        "larger of the two scores with the collision error (settings/bench.md, rebound/bench.md). "
+        "P = on the front, D = the defaults.\n\n"
+     << "| setting | cpu s (sum) | score, sticking | score, rebound | combined score | Pareto | default |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (const auto& e : entries) {
+    rows.push_back({{"name", e.name},
+                    {"cpu_time_s", e.cpu},
+                    {"error_score_sticking", e.score_sticking},
+                    {"error_score_rebound", e.score_rebound},
+                    {"error_score", e.score},
+                    {"pareto", e.pareto},
+                    {"default", e.is_default}});
+    md << "| " << e.name << " | " << fmt("%.3f", e.cpu) << " | " << fmt("%.2f", e.score_sticking) << " | "
+       << fmt("%.2f", e.score_rebound) << " | " << fmt("%.2f", e.score) << " | " << (e.pareto ? "**P**" : "")
+       << " | " << (e.is_default ? "**D**" : "") << " |\n";
+  }
+  out["settings"] = rows;
+  io::write_text_atomically(dir / "bench.json", out.dump(2) + "\n");
+  io::write_text_atomically(dir / "bench.md", md.str());
+  std::cout << "\n" << md.str();
+  std::printf("wrote %s/{bench.json,bench.md}\n", dir.c_str());
+}
+
+void run_bench(const BenchOptions& o) {
+  if (o.out.empty()) throw InputError("out", "is required (the output directory)");
+  if (o.matrix != "settings" && o.matrix != "rebound" && o.matrix != "both")
+    throw InputError("matrix", "unknown matrix '" + o.matrix +
+                                   "' (allowed: settings, rebound, both; scaling is bench/scaling.sh)");
+  if (o.seeds != -1 && (o.seeds < 1 || o.seeds > 2000))
+    throw InputError("seeds", "must be in [1, 2000], got " + std::to_string(o.seeds));
+  if (o.jobs < 1 || o.jobs > 64) throw InputError("jobs", "must be in [1, 64], got " + std::to_string(o.jobs));
+  if (o.matrix != "both") {
+    Prepared p = prepare(o, o.matrix);
+    run_matrix(o, p, o.out);
+    return;
+  }
+  Prepared sticking = prepare(o, "settings"), rebound = prepare(o, "rebound");  // both validated first
+  const fs::path dir = o.out;
+  const json a = run_matrix(o, sticking, dir / "settings");
+  const json b = run_matrix(o, rebound, dir / "rebound");
+  write_combined(a, b, dir);
 }
 
 void register_bench(CLI::App& app) {
@@ -758,8 +845,9 @@ void register_bench(CLI::App& app) {
   c->add_option("--seeds", o->seeds, "Seeds 1..N per setting (default 64, rebound 512; quick 2)");
   c->add_option("--jobs", o->jobs, "Runs side by side, one thread each (default 2)");
   c->add_option("--matrix", o->matrix,
-                "Matrix: settings (sticking scene, every skip) or rebound (rebounding scene, time step and "
-                "stiffness; the scaling study is bench/scaling.sh)");
+                "Matrix: settings (sticking scene, every skip), rebound (rebounding scene, time step and "
+                "stiffness) or both (the two, and one front over the settings they share); the scaling study is "
+                "bench/scaling.sh");
   c->add_option("--set", o->sets, "Override a key of the bench scene: --set deposition.count=60 (repeatable)");
   c->add_option("--out", o->out, "Output directory: bench.json, bench.md, reference/ (cached reference runs)");
   c->add_flag("--quiet", o->quiet, "No per-run progress lines on stderr");

@@ -129,3 +129,41 @@ TEST_CASE("adem bench --matrix rebound --quick: the rebounding scene against a c
   CHECK(rows.at(1).at("collision_error").at("max_abs_delta_restitution").get<double>() >
         rows.at(0).at("collision_error").at("max_abs_delta_restitution").get<double>());
 }
+
+TEST_CASE("adem bench --matrix both --quick: one front over the settings of both scenes", "[bench]") {
+  const fs::path dir = fs::path(ADEM_BENCH_WORK) / "both";
+  fs::remove_all(dir);
+  REQUIRE(run("bench --matrix both --quick --out " + dir.string()) == 0);
+  CHECK_FALSE(leftovers(dir));
+  auto load = [](const fs::path& p) {
+    std::ifstream in(p);
+    return json::parse(in);
+  };
+  const json sticking = load(dir / "settings" / "bench.json"), rebound = load(dir / "rebound" / "bench.json");
+  const json combined = load(dir / "bench.json");
+  CHECK(sticking.at("matrix") == "settings");
+  CHECK(rebound.at("matrix") == "rebound");
+  const json& rows = combined.at("settings");
+  REQUIRE(rows.size() == rebound.at("settings").size());  // every rebound setting is in the sticking matrix
+  int defaults = 0;
+  for (const auto& r : rows) {
+    INFO(r.at("name").get<std::string>());
+    auto find = [&](const json& m) {
+      for (const auto& s : m.at("settings"))
+        if (s.at("name") == r.at("name")) return s;
+      FAIL("missing in one matrix");
+      return json();
+    };
+    const json a = find(sticking), b = find(rebound);
+    CHECK(r.at("cpu_time_s").get<double>() ==
+          Approx(a.at("cpu_time_s").get<double>() + b.at("cpu_time_s").get<double>()));
+    CHECK(r.at("error_score").get<double>() == Approx(std::max(a.at("error_score_with_collision").get<double>(),
+                                                               b.at("error_score_with_collision").get<double>())));
+    bool dominated = false;
+    for (const auto& o : rows)
+      if (&o != &r && dominates(o, r)) dominated = true;
+    CHECK(r.at("pareto").get<bool>() == !dominated);
+    if (r.at("default").get<bool>()) ++defaults;
+  }
+  CHECK(defaults == 1);
+}
