@@ -3,14 +3,16 @@
 # ones, plus the rebounding bench scene) at several fractions of the shortest contact period, each with the
 # energy budget on and a wall-time limit. A run that does not come to rest within the limit, or whose budget
 # residual exceeds 1 % of the energy turnover, marks the fraction unsafe for that scene. Prints one line per run
-# and writes OUT/step_margin.csv. Usage: bench/step_margin.sh [OUT] ["FRACTIONS"] ["SEEDS"] [LIMIT_S] [path/to/adem]
+# and writes OUT/step_margin.csv. Usage: bench/step_margin.sh [OUT] ["FRACTIONS"] ["SEEDS"] [LIMIT_S] ["SCENES"]
+# [path/to/adem] (SCENES: a subset of case-a omega250 rp0.5um rp50um rebound, default all).
 set -euo pipefail
 out=${1:-results/step_margin}
 fractions=${2:-"0.04 0.06 0.08 0.1 0.12"}
 seeds=${3:-"1 2"}
 limit=${4:-300}
+only=${5:-"case-a omega250 rp0.5um rp50um rebound"}
 here=$(cd "$(dirname "$0")/.." && pwd)
-adem=${5:-$here/build/apps/adem/adem}
+adem=${6:-$here/build/apps/adem/adem}
 mkdir -p "$out"
 declare -A scenes=(
   [case-a]=""
@@ -19,8 +21,8 @@ declare -A scenes=(
   [rp50um]="--set particle.radius=50e-6 --set deposition.count=30"
   [rebound]="--set particle.radius=1e-5 --set deposition.velocity=1.118 --set deposition.count=50 --set deposition.box_length=1e-4 --set deposition.release_height=4e-5"
 )
-echo "scene,fraction,seed,status,wall_s,steps,volume_fraction,coordination_number,residual_of_turnover" > "$out/step_margin.csv"
-for name in case-a omega250 rp0.5um rp50um rebound; do
+[[ -f $out/step_margin.csv ]] || echo "scene,fraction,seed,status,wall_s,steps,volume_fraction,coordination_number,residual_of_turnover" > "$out/step_margin.csv"  # appended to
+for name in $only; do
   for f in $fractions; do
     for seed in $seeds; do
       dir="$out/$name-$f-$seed"
