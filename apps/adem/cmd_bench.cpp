@@ -306,6 +306,14 @@ struct Matrix {
   bool case_a = true;  // also run the paper's case a once (skip factor at N = 1000)
 };
 
+// A key's value as text, with every digit (the overrides are applied as "key=value").
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
 // Time-step fraction of the reference: half the default's. Its convergence is part of the table (the `full` row,
 // sleep and flight off at the default step, against it; docs/benchmarks.md also compares it with a quarter step).
 // Seeds: a skip run and the reference diverge chaotically, so the error of a setting is a difference of ensemble
@@ -318,12 +326,6 @@ Matrix settings_matrix(bool quick) {
   const double e0 = defaults.run.sleep_energy_fraction;
   const double w0 = defaults.run.wake_force_fraction;
   const double s0 = defaults.run.skin;
-  auto num = [](double v) {
-    std::ostringstream os;
-    os.precision(17);
-    os << v;
-    return os.str();
-  };
   // A tall, narrow scene (L = 10 r_p) so that a few dozen particles already give a packing several diameters
   // high, with a low release height so that the integrated flights of the full runs stay affordable (the
   // skips' physics does not depend on the height).
@@ -396,18 +398,12 @@ Matrix settings_matrix(bool quick) {
 // every settled particle integrated through rebound flights of tenths of a second) costs more than 10 minutes per
 // seed, and what the skips cost is the `settings` matrix's measurement. The rows are the settings that change the
 // collision itself (the time step, the reduced stiffness). The packings of one seed diverge completely after the
-// first rebounds, so φ and Z are ensemble means: at N = 50 one packing scatters by σ_φ ≈ 0.05, σ_Z ≈ 0.25, and
-// 512 seeds bring the standard error of a difference to ≈ 0.0025 in φ and 0.015 in Z, half the goals.
+// first rebounds, so φ and Z are ensemble means: at N = 50 one packing scatters by σ_φ ≈ 0.05, σ_Z ≈ 0.2, and
+// 512 seeds bring the standard error of a difference to ≈ 0.003 in φ and 0.012 in Z, about half the goals.
 Matrix rebound_matrix(bool quick) {
   Matrix m;
   const scene::SceneConfig defaults;
   const double f0 = defaults.run.time_step_fraction;
-  auto num = [](double v) {
-    std::ostringstream os;
-    os.precision(17);
-    os << v;
-    return os.str();
-  };
   const double r = 10.0 * defaults.particle.radius;  // 10 µm
   m.scene = {"particle.radius=" + num(r), "deposition.velocity=1.118",
              "deposition.count=" + std::to_string(quick ? 24 : 50), "deposition.box_length=" + num(10.0 * r),
