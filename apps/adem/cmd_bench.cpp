@@ -397,9 +397,10 @@ Matrix settings_matrix(bool quick) {
 // converged in the time step (half the default fraction) with the skips on: a full reference here (sleep off:
 // every settled particle integrated through rebound flights of tenths of a second) costs more than 10 minutes per
 // seed, and what the skips cost is the `settings` matrix's measurement. The rows are the settings that change the
-// collision itself (the time step, the reduced stiffness). The packings of one seed diverge completely after the
-// first rebounds, so φ and Z are ensemble means: at N = 50 one packing scatters by σ_φ ≈ 0.05, σ_Z ≈ 0.2, and
-// 512 seeds bring the standard error of a difference to ≈ 0.003 in φ and 0.012 in Z, about half the goals.
+// collision itself (the time step, the reduced stiffness) and the sleep, skin and flight settings that are
+// cheaper than the defaults in the sticking scene. The packings of one seed diverge completely after the first
+// rebounds, so φ and Z are ensemble means: at N = 50 one packing scatters by σ_φ ≈ 0.05, σ_Z ≈ 0.2, and 512
+// seeds bring the standard error of a difference to ≈ 0.003 in φ and 0.012 in Z, about half the goals.
 Matrix rebound_matrix(bool quick) {
   Matrix m;
   const scene::SceneConfig defaults;
@@ -420,6 +421,20 @@ Matrix rebound_matrix(bool quick) {
   if (has_stiffness_key())
     m.settings.push_back({"stiffness/10", "E/10 with the rescaling rule of " + stiffness_key,
                           {stiffness_key + "=10"}, false});
+  if (quick) return m;
+  // The settings that are cheaper than the defaults at the same packing error in the sticking scene: are they
+  // as good where impacts rebound (settling after rebounds, particles rolling over the packing)?
+  const double e0 = defaults.run.sleep_energy_fraction;
+  const double s0 = defaults.run.skin;
+  m.settings.push_back({"no-flight", "sleeping only", {"run.analytic_flight=false"}, false});
+  m.settings.push_back({"sleep-energy*10",
+                        "sleep below " + num(10 * e0) + " x the yield energy",
+                        {"run.sleep_energy_fraction=" + num(10 * e0)},
+                        false});
+  m.settings.push_back(
+      {"sleep-time*0.5", "quiet for 1 slowest ringing period (default 2)", {"@sleep_time=1"}, false});
+  m.settings.push_back(
+      {"skin*0.5", "neighbour skin " + num(0.5 * s0) + " r_p", {"run.skin=" + num(0.5 * s0)}, false});
   return m;
 }
 
