@@ -326,6 +326,7 @@ Matrix settings_matrix(bool quick) {
   const double e0 = defaults.run.sleep_energy_fraction;
   const double w0 = defaults.run.wake_force_fraction;
   const double s0 = defaults.run.skin;
+  const double p0 = defaults.run.sleep_periods;
   // A tall, narrow scene (L = 10 r_p) so that a few dozen particles already give a packing several diameters
   // high, with a low release height so that the integrated flights of the full runs stay affordable (the
   // skips' physics does not depend on the height).
@@ -375,8 +376,10 @@ Matrix settings_matrix(bool quick) {
                         {"run.sleep_energy_fraction=" + num(0.1 * e0)},
                         false});
   m.settings.push_back(
-      {"sleep-time*0.5", "quiet for 1 slowest ringing period (default 2)", {"@sleep_time=1"}, false});
-  m.settings.push_back({"sleep-time*2", "quiet for 4 slowest ringing periods (default 2)", {"@sleep_time=4"}, false});
+      {"sleep-time*0.5", "quiet for " + num(0.5 * p0) + " slowest ringing periods (default " + num(p0) + ")",
+       {"run.sleep_periods=" + num(0.5 * p0)}, false});
+  m.settings.push_back({"sleep-time*2", "quiet for " + num(2 * p0) + " slowest ringing periods (default " + num(p0) + ")",
+                        {"run.sleep_periods=" + num(2 * p0)}, false});
   m.settings.push_back({"wake*0.25",
                         "wake at a force change of " + num(0.25 * w0) + " F_C",
                         {"run.wake_force_fraction=" + num(0.25 * w0)},
@@ -426,36 +429,18 @@ Matrix rebound_matrix(bool quick) {
   // as good where impacts rebound (settling after rebounds, particles rolling over the packing)?
   const double e0 = defaults.run.sleep_energy_fraction;
   const double s0 = defaults.run.skin;
+  const double p0 = defaults.run.sleep_periods;
   m.settings.push_back({"no-flight", "sleeping only", {"run.analytic_flight=false"}, false});
   m.settings.push_back({"sleep-energy*10",
                         "sleep below " + num(10 * e0) + " x the yield energy",
                         {"run.sleep_energy_fraction=" + num(10 * e0)},
                         false});
   m.settings.push_back(
-      {"sleep-time*0.5", "quiet for 1 slowest ringing period (default 2)", {"@sleep_time=1"}, false});
+      {"sleep-time*0.5", "quiet for " + num(0.5 * p0) + " slowest ringing periods (default " + num(p0) + ")",
+       {"run.sleep_periods=" + num(0.5 * p0)}, false});
   m.settings.push_back(
       {"skin*0.5", "neighbour skin " + num(0.5 * s0) + " r_p", {"run.skin=" + num(0.5 * s0)}, false});
   return m;
-}
-
-// "@sleep_time=k": run.sleep_time = k × the slowest ringing period of the scene (the default is 2 of them).
-std::vector<std::string> expand(const scene::SceneConfig& base, const std::vector<std::string>& sets) {
-  std::vector<std::string> out;
-  for (const auto& s : sets) {
-    if (s.rfind("@sleep_time=", 0) != 0) {
-      out.push_back(s);
-      continue;
-    }
-    const double k = std::stod(s.substr(12));
-    scene::SceneConfig cfg = base;
-    scene::resolve(cfg);
-    const scene::Deposition probe(cfg);
-    std::ostringstream os;
-    os.precision(17);
-    os << "run.sleep_time=" << k * probe.time_scales().slowest_ringing;
-    out.push_back(os.str());
-  }
-  return out;
 }
 
 // "%.Nf" (fixed, optionally with a sign) and "%.Ng" (general) without a non-literal format string.
@@ -490,7 +475,6 @@ Prepared prepare(const BenchOptions& o, const std::string& name) {
     scene::SceneConfig probe = base;
     scene::resolve(probe);
     for (auto& st : m.settings) {
-      st.sets = expand(base, st.sets);
       scene::SceneConfig c = base;
       for (const auto& s : st.sets) scene::apply_override(c, s);
       scene::resolve(c);

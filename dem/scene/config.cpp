@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <toml++/toml.h>
+#include <type_traits>
 #include <variant>
 
 #include "dem/common/check.hpp"
@@ -59,6 +60,7 @@ std::vector<Key> keys(SceneConfig& c) {
       {"run.sleep_velocity", &r.sleep_velocity, "sleep/rest speed threshold [m/s]; 0 = from the energy fraction"},
       {"run.sleep_energy_fraction", &r.sleep_energy_fraction, "asleep below this x the smallest contact yield energy"},
       {"run.sleep_time", &r.sleep_time, "quiet time before a particle sleeps [s]; 0 = automatic"},
+      {"run.sleep_periods", &r.sleep_periods, "automatic quiet time, in slowest ringing periods (0, 100]"},
       {"run.wake_force_fraction", &r.wake_force_fraction, "force change (x F_C) that wakes a sleeper"},
       {"run.skin", &r.skin, "neighbour-list skin [r_p]"},
       {"run.checkpoint_interval", &r.checkpoint_interval, "wall seconds between checkpoints; 0 = none"},
@@ -209,6 +211,7 @@ void resolve(SceneConfig& cfg) {
   check::non_negative("run.max_time", r.max_time, "s");
   check::non_negative("run.sleep_velocity", r.sleep_velocity, "m/s");
   check::non_negative("run.sleep_time", r.sleep_time, "s");
+  check::in_range("run.sleep_periods", r.sleep_periods, 0.0, 100.0, true, false);
   check::non_negative("run.wake_force_fraction", r.wake_force_fraction);
   check::in_range("run.skin", r.skin, 0.0, 2.0, true, false);
   check::non_negative("run.checkpoint_interval", r.checkpoint_interval, "s");
@@ -241,6 +244,38 @@ std::string scene_identity(const SceneConfig& cfg) {
   j["run"].erase("checkpoint_interval");
   j["run"].erase("jkr_solver");  // the arithmetic of a(δ), not the scene
   return j.dump();
+}
+
+std::string scene_identity_read_back(const std::string& stored) {
+  const nlohmann::json j = nlohmann::json::parse(stored, nullptr, false);
+  if (!j.is_object()) return {};
+  SceneConfig cfg;
+  std::size_t read = 0;
+  for (const auto& k : keys(cfg)) {
+    const auto dot = k.name.find('.');
+    const std::string table = k.name.substr(0, dot), field = k.name.substr(dot + 1);
+    if (!j.contains(table) || !j[table].contains(field)) continue;  // added since: its default
+    bool ok = true;
+    std::visit(
+        [&](auto* p) {
+          using T = std::decay_t<decltype(*p)>;
+          const auto& v = j[table][field];
+          if constexpr (std::is_same_v<T, bool>)
+            ok = v.is_boolean();
+          else if constexpr (std::is_same_v<T, std::string>)
+            ok = v.is_string();
+          else
+            ok = v.is_number();
+          if (ok) *p = v.get<T>();
+        },
+        k.target);
+    if (!ok) return {};
+    ++read;
+  }
+  std::size_t stored_keys = 0;
+  for (const auto& [table, fields] : j.items()) stored_keys += fields.is_object() ? fields.size() : 1;
+  if (read != stored_keys) return {};  // a key this version does not know
+  return scene_identity(cfg);
 }
 
 nlohmann::json to_json(const SceneConfig& cfg) {

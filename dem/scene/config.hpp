@@ -35,7 +35,8 @@ struct RunParams {
   double max_time = 0.0;              // simulated-time limit [s]; 0 -> automatic (resolve())
   double sleep_velocity = 0.0;        // [m/s]; 0 -> from sleep_energy_fraction (Deposition)
   double sleep_energy_fraction = 1e-2;  // asleep when kinetic energy < this × the smallest contact yield energy
-  double sleep_time = 0.0;            // quiet time before sleeping [s]; 0 -> 2 × the slowest ringing period
+  double sleep_time = 0.0;            // quiet time before sleeping [s]; 0 -> sleep_periods × the slowest ringing period
+  double sleep_periods = 2.0;         // the automatic quiet time, in slowest ringing periods
   double wake_force_fraction = 0.2;   // a sleeper wakes when a contact force on it changes by this × F_C
   double skin = 0.1;                  // neighbour-list skin, in units of r_p
   double checkpoint_interval = 0.0;   // wall-clock seconds between checkpoints; 0 -> none
@@ -70,6 +71,10 @@ std::string to_toml(const SceneConfig& cfg);
 // run.checkpoint_interval and run.jkr_solver, which a resumed checkpoint or a rerun sweep may change). Keys
 // added by later versions compare at their defaults when read from an older file.
 std::string scene_identity(const SceneConfig& cfg);
+// The identity of a scene stored as an identity string by an earlier run (a checkpoint): its keys read back into a
+// default configuration, so that keys added since compare at their defaults. An unknown or mistyped key, or text
+// that is not such JSON, gives an empty string (which matches no identity).
+std::string scene_identity_read_back(const std::string& stored);
 // Every key with its one-line description (for --help and the docs).
 std::vector<std::pair<std::string, std::string>> key_descriptions();
 

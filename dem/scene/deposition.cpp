@@ -91,7 +91,7 @@ Deposition::Deposition(const SceneConfig& cfg) : cfg_(cfg) {
   skin_ = cfg_.run.skin * r;
   cutoff_ = 2.0 * r + range_ + skin_;
   sleep_v_ = cfg_.run.sleep_velocity > 0.0 ? cfg_.run.sleep_velocity : settled_speed(pp_, pw_, cfg_);
-  sleep_time_ = cfg_.run.sleep_time > 0.0 ? cfg_.run.sleep_time : 2.0 * ts_.slowest_ringing;
+  sleep_time_ = cfg_.run.sleep_time > 0.0 ? cfg_.run.sleep_time : cfg_.run.sleep_periods * ts_.slowest_ringing;
   const double weight = cfg_.particle.mass() * gravity;
   wake_force_ = cfg_.run.wake_force_fraction * std::max(pp_.F_C, weight);
 
@@ -855,7 +855,7 @@ void Deposition::check_health(std::uint32_t i) const {
   throw NumericalError(os.str());
 }
 
-// Quiet = speed and rim speed below the sleep threshold; it must last sleep_time (≥ 2 of the slowest ringing
+// Quiet = speed and rim speed below the sleep threshold; it must last sleep_time (by default 2 of the slowest ringing
 // periods), which also bounds the net force: |F| < m·v_sleep/t_sleep, or the speed would leave the band.
 void Deposition::update_sleep(std::uint32_t i) {
   const double vs2 = sleep_v_ * sleep_v_;
@@ -1212,7 +1212,7 @@ void Deposition::load(const std::filesystem::path& file) {
     get(in, old);
     r = old.upgraded();
   };
-  if (get_str(in) != scene_identity(cfg_))
+  if (scene_identity_read_back(get_str(in)) != scene_identity(cfg_))
     throw InputError("resume", "the checkpoint " + file.string() + " belongs to a different scene configuration");
   get(in, time_);
   get(in, next_release_time_);

@@ -88,6 +88,9 @@ TEST_CASE("bad keys and values give one error naming the key and the range", "[c
   apply_override(c, "run.jkr_solver=fast");
   CHECK(error_of([&] { resolve(c); }) == "run.jkr_solver: must be one of newton, closed, got 'fast'");
   c = SceneConfig{};
+  apply_override(c, "run.sleep_periods=0");
+  CHECK(error_of([&] { resolve(c); }) == "run.sleep_periods: must be in (0, 100], got 0");
+  c = SceneConfig{};
   CHECK(error_of([&] { apply_override(c, "novalue"); }).rfind("set: expects key=value", 0) == 0);
   const auto bad = write("adem_scene_bad.toml", "[deposition]\ncount = 10\nspeed = 3\n");
   c = SceneConfig{};
@@ -105,4 +108,24 @@ TEST_CASE("the resolved scene printed as TOML reads back to the same scene", "[c
   SceneConfig back;
   load_toml(back, f);
   CHECK(to_json(back) == to_json(c));
+}
+
+TEST_CASE("a stored scene identity reads back with later keys at their defaults", "[config]") {
+  // A checkpoint stores scene_identity(); one written before a key existed must still match the same scene.
+  SceneConfig c;
+  resolve(c);
+  auto j = nlohmann::json::parse(scene_identity(c));
+  CHECK(scene_identity_read_back(j.dump()) == scene_identity(c));
+  j["run"].erase("sleep_periods");  // as an older version wrote it
+  CHECK(scene_identity_read_back(j.dump()) == scene_identity(c));
+  SceneConfig other = c;
+  other.run.sleep_periods = 1.0;
+  CHECK(scene_identity_read_back(j.dump()) != scene_identity(other));  // the missing key is its default, 2
+  auto unknown = j;
+  unknown["run"]["colour"] = 3;
+  CHECK(scene_identity_read_back(unknown.dump()).empty());
+  auto mistyped = j;
+  mistyped["run"]["sleep"] = "yes";
+  CHECK(scene_identity_read_back(mistyped.dump()).empty());
+  CHECK(scene_identity_read_back("not json").empty());
 }
