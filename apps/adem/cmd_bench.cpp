@@ -378,8 +378,9 @@ Matrix settings_matrix(bool quick) {
   m.settings.push_back(
       {"sleep-time*0.5", "quiet for " + num(0.5 * p0) + " slowest ringing periods (default " + num(p0) + ")",
        {"run.sleep_periods=" + num(0.5 * p0)}, false});
-  m.settings.push_back({"sleep-time*2", "quiet for " + num(2 * p0) + " slowest ringing periods (default " + num(p0) + ")",
-                        {"run.sleep_periods=" + num(2 * p0)}, false});
+  m.settings.push_back(
+      {"sleep-time*2", "quiet for " + num(2 * p0) + " slowest ringing periods (default " + num(p0) + ")",
+       {"run.sleep_periods=" + num(2 * p0)}, false});
   m.settings.push_back({"wake*0.25",
                         "wake at a force change of " + num(0.25 * w0) + " F_C",
                         {"run.wake_force_fraction=" + num(0.25 * w0)},
@@ -415,31 +416,15 @@ Matrix rebound_matrix(bool quick) {
   m.reference = {"run.time_step_fraction=" + num(0.5 * f0)};
   m.seeds = quick ? 2 : 512;
   m.case_a = false;
-  m.settings.push_back({"default", "sleep + analytic flight, dt fraction " + num(f0), {}, true});
+  // The same rows as the sticking matrix (one definition, so that the combined front compares like with like).
+  const Matrix sticking = settings_matrix(false);
+  std::vector<std::string> names = {"default", "dt*2", "stiffness/10"};
   if (!quick)
-    m.settings.push_back(
-        {"dt*1.5", "time-step fraction " + num(1.5 * f0), {"run.time_step_fraction=" + num(1.5 * f0)}, false});
-  m.settings.push_back(
-      {"dt*2", "time-step fraction " + num(2 * f0), {"run.time_step_fraction=" + num(2 * f0)}, false});
-  if (has_stiffness_key())
-    m.settings.push_back({"stiffness/10", "E/10 with the rescaling rule of " + stiffness_key,
-                          {stiffness_key + "=10"}, false});
-  if (quick) return m;
-  // The settings that are cheaper than the defaults at the same packing error in the sticking scene: are they
-  // as good where impacts rebound (settling after rebounds, particles rolling over the packing)?
-  const double e0 = defaults.run.sleep_energy_fraction;
-  const double s0 = defaults.run.skin;
-  const double p0 = defaults.run.sleep_periods;
-  m.settings.push_back({"no-flight", "sleeping only", {"run.analytic_flight=false"}, false});
-  m.settings.push_back({"sleep-energy*10",
-                        "sleep below " + num(10 * e0) + " x the yield energy",
-                        {"run.sleep_energy_fraction=" + num(10 * e0)},
-                        false});
-  m.settings.push_back(
-      {"sleep-time*0.5", "quiet for " + num(0.5 * p0) + " slowest ringing periods (default " + num(p0) + ")",
-       {"run.sleep_periods=" + num(0.5 * p0)}, false});
-  m.settings.push_back(
-      {"skin*0.5", "neighbour skin " + num(0.5 * s0) + " r_p", {"run.skin=" + num(0.5 * s0)}, false});
+    names = {"default", "dt*1.5", "dt*2", "stiffness/10", "no-flight", "sleep-energy*10", "sleep-time*0.5",
+             "skin*0.5"};
+  for (const auto& name : names)
+    for (const auto& st : sticking.settings)
+      if (st.name == name) m.settings.push_back(st);
   return m;
 }
 
