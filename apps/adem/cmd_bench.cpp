@@ -306,6 +306,11 @@ struct Matrix {
   bool case_a = true;  // also run the paper's case a once (skip factor at N = 1000)
 };
 
+// Pareto dominance in (cost, error score): a is no slower and no less accurate, and strictly better in one.
+bool dominates(double cost_a, double score_a, double cost_b, double score_b) {
+  return cost_a <= cost_b && score_a <= score_b && (cost_a < cost_b || score_a < score_b);
+}
+
 // A key's value as text, with every digit (the overrides are applied as "key=value").
 std::string num(double v) {
   std::ostringstream os;
@@ -459,7 +464,7 @@ Prepared prepare(const BenchOptions& o, const std::string& name) {
   {
     scene::SceneConfig probe = base;
     scene::resolve(probe);
-    for (auto& st : m.settings) {
+    for (const auto& st : m.settings) {
       scene::SceneConfig c = base;
       for (const auto& s : st.sets) scene::apply_override(c, s);
       scene::resolve(c);
@@ -594,15 +599,13 @@ json run_matrix(const BenchOptions& o, Prepared& p, const fs::path& dir) {
 
   // Pareto fronts in (mean CPU time, error score): on the packing errors alone, and with the collision error.
   for (const char* score : {"error_score", "error_score_with_collision"}) {
-    auto dominates = [score](const json& a, const json& b) {
-      const double wa = a["cpu_time_s"].get<double>(), wb = b["cpu_time_s"].get<double>();
-      const double ea = a[score].get<double>(), eb = b[score].get<double>();
-      return wa <= wb && ea <= eb && (wa < wb || ea < eb);
-    };
     for (auto& row : rows) {
       bool dominated = false;
       for (const auto& other : rows)
-        if (&other != &row && dominates(other.summary, row.summary)) dominated = true;
+        if (&other != &row &&
+            dominates(other.summary["cpu_time_s"].get<double>(), other.summary[score].get<double>(),
+                      row.summary["cpu_time_s"].get<double>(), row.summary[score].get<double>()))
+          dominated = true;
       row.summary[std::string(score) == "error_score" ? "pareto" : "pareto_with_collision"] = !dominated;
     }
   }
@@ -719,7 +722,8 @@ json run_matrix(const BenchOptions& o, Prepared& p, const fs::path& dir) {
   doc << "; reference:";
   for (const auto& s : m.reference) doc << " `" << s << "`";
   doc << ".\n\nError: " << out["error_definition"].get<std::string>() << ". P = on the Pareto front of (CPU time, "
-      << "error score), on the packing errors alone and with the collision error; D = the defaults. Threads: not applicable (one core). Reduced stiffness: "
+      << "error score), on the packing errors alone and with the collision error; D = the defaults. Threads: not "
+      << "applicable (one core). Reduced stiffness: "
       << out["not_applicable"]["reduced_stiffness"].get<std::string>() << ".\n\n";
   doc << md.str();
   if (!case_a.is_null())
@@ -760,7 +764,7 @@ void write_combined(const json& sticking, const json& rebound, const fs::path& d
   for (auto& e : entries) {
     bool dominated = false;
     for (const auto& f : entries)
-      if (&f != &e && f.cpu <= e.cpu && f.score <= e.score && (f.cpu < e.cpu || f.score < e.score)) dominated = true;
+      if (&f != &e && dominates(f.cpu, f.score, e.cpu, e.score)) dominated = true;
     e.pareto = !dominated;
   }
   json out;

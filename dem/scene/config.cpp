@@ -20,9 +20,11 @@ namespace {
 using Target = std::variant<double*, std::int64_t*, bool*, std::string*>;
 
 struct Key {
-  std::string name;
+  std::string name;  // "table.field"
   Target target;
   std::string help;
+  std::string table() const { return name.substr(0, name.find('.')); }
+  std::string field() const { return name.substr(name.find('.') + 1); }
 };
 
 std::vector<Key> keys(SceneConfig& c) {
@@ -252,8 +254,7 @@ std::string scene_identity_read_back(const std::string& stored) {
   SceneConfig cfg;
   std::size_t read = 0;
   for (const auto& k : keys(cfg)) {
-    const auto dot = k.name.find('.');
-    const std::string table = k.name.substr(0, dot), field = k.name.substr(dot + 1);
+    const std::string table = k.table(), field = k.field();
     if (!j.contains(table) || !j[table].contains(field)) continue;  // added since: its default
     bool ok = true;
     std::visit(
@@ -282,8 +283,7 @@ nlohmann::json to_json(const SceneConfig& cfg) {
   SceneConfig copy = cfg;
   nlohmann::json j = nlohmann::json::object();
   for (const auto& k : keys(copy)) {
-    const auto dot = k.name.find('.');
-    const std::string table = k.name.substr(0, dot), field = k.name.substr(dot + 1);
+    const std::string table = k.table(), field = k.field();
     std::visit([&](auto* p) { j[table][field] = *p; }, k.target);
   }
   return j;
@@ -294,8 +294,7 @@ std::string to_toml(const SceneConfig& cfg) {
   SceneConfig copy = cfg;
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> tables;
   for (const auto& k : keys(copy)) {
-    const auto dot = k.name.find('.');
-    const std::string table = k.name.substr(0, dot), field = k.name.substr(dot + 1);
+    const std::string table = k.table(), field = k.field();
     std::string value = std::visit(
         [](auto* p) -> std::string {
           using T = std::remove_pointer_t<decltype(p)>;

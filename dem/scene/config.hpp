@@ -35,7 +35,7 @@ struct RunParams {
   double max_time = 0.0;              // simulated-time limit [s]; 0 -> automatic (resolve())
   double sleep_velocity = 0.0;        // [m/s]; 0 -> from sleep_energy_fraction (Deposition)
   double sleep_energy_fraction = 1e-2;  // asleep when kinetic energy < this × the smallest contact yield energy
-  double sleep_time = 0.0;            // quiet time before sleeping [s]; 0 -> sleep_periods × the slowest ringing period
+  double sleep_time = 0.0;            // quiet time before sleeping [s]; 0 -> sleep_periods × slowest ringing
   double sleep_periods = 2.0;         // the automatic quiet time, in slowest ringing periods
   double wake_force_fraction = 0.2;   // a sleeper wakes when a contact force on it changes by this × F_C
   double skin = 0.1;                  // neighbour-list skin, in units of r_p
