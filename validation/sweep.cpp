@@ -112,13 +112,13 @@ bool case_finished(const fs::path& out, const SweepCase& c) {
   const fs::path dir = case_dir(out, c.index);
   if (!fs::exists(dir / "summary.json")) return false;
   // A finished case is reused only if it ran this very scene: a changed plan must not pick up old results. The
-  // scenes are compared as read back (scene::scene_identity), so a key this version added counts at its default
-  // and the checkpoint interval or the a(δ) arithmetic may differ.
+  // scenes are compared as read back (scene::scene_identity), so a key this version added counts at the value the
+  // case ran with (scene::legacy_defaults) and the checkpoint interval or the a(δ) arithmetic may differ.
   const auto refuse = [&] {
     return InputError("out", "case " + case_folder(c.index) + " in " + out.string() +
                                  " was run with a different scene (the plan changed): use a new --out or remove it");
   };
-  scene::SceneConfig ran;
+  scene::SceneConfig ran = scene::legacy_defaults();
   try {
     scene::load_toml(ran, dir / "case.toml");
   } catch (const InputError&) {

@@ -248,14 +248,23 @@ std::string scene_identity(const SceneConfig& cfg) {
   return j.dump();
 }
 
+SceneConfig legacy_defaults() {
+  SceneConfig cfg;
+  // run.sleep_periods appeared on 2026-12-18 with the default 2 (the fixed quiet time until then) and became 1 on
+  // 2026-12-19 (one period is as accurate on both bench scenes and cheaper; docs/benchmarks.md): a file without
+  // the key ran with 2.
+  cfg.run.sleep_periods = 2.0;
+  return cfg;
+}
+
 std::string scene_identity_read_back(const std::string& stored) {
   const nlohmann::json j = nlohmann::json::parse(stored, nullptr, false);
   if (!j.is_object()) return {};
-  SceneConfig cfg;
+  SceneConfig cfg = legacy_defaults();
   std::size_t read = 0;
   for (const auto& k : keys(cfg)) {
     const std::string table = k.table(), field = k.field();
-    if (!j.contains(table) || !j[table].contains(field)) continue;  // added since: its default
+    if (!j.contains(table) || !j[table].contains(field)) continue;  // added since: its value then
     bool ok = true;
     std::visit(
         [&](auto* p) {

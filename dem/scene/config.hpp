@@ -36,7 +36,7 @@ struct RunParams {
   double sleep_velocity = 0.0;        // [m/s]; 0 -> from sleep_energy_fraction (Deposition)
   double sleep_energy_fraction = 1e-2;  // asleep when kinetic energy < this × the smallest contact yield energy
   double sleep_time = 0.0;            // quiet time before sleeping [s]; 0 -> sleep_periods × slowest ringing
-  double sleep_periods = 2.0;         // the automatic quiet time, in slowest ringing periods
+  double sleep_periods = 1.0;         // the automatic quiet time, in slowest ringing periods (2 before 2026-12-19)
   double wake_force_fraction = 0.2;   // a sleeper wakes when a contact force on it changes by this × F_C
   double skin = 0.1;                  // neighbour-list skin, in units of r_p
   double checkpoint_interval = 0.0;   // wall-clock seconds between checkpoints; 0 -> none
@@ -71,10 +71,14 @@ std::string to_toml(const SceneConfig& cfg);
 // run.checkpoint_interval and run.jkr_solver, which a resumed checkpoint or a rerun sweep may change). Keys
 // added by later versions compare at their defaults when read from an older file.
 std::string scene_identity(const SceneConfig& cfg);
-// The identity of a scene stored as an identity string by an earlier run (a checkpoint): its keys read back into a
-// default configuration, so that keys added since compare at their defaults. An unknown or mistyped key, or text
+// The identity of a scene stored as an identity string by an earlier run (a checkpoint): its keys read back into
+// legacy_defaults(), so that keys added since compare at the values the run had. An unknown or mistyped key, or text
 // that is not such JSON, gives an empty string (which matches no identity).
 std::string scene_identity_read_back(const std::string& stored);
+// What the keys an older file does not have stood for when it was written: the defaults, except where a key's
+// default changed after the key was added (run.sleep_periods: 2, the quiet time before 2026-12-19). Older scene
+// files, checkpoints and sweep cases are read into this, so that they keep meaning the scene they ran.
+SceneConfig legacy_defaults();
 // Every key with its one-line description (for --help and the docs).
 std::vector<std::pair<std::string, std::string>> key_descriptions();
 

@@ -113,7 +113,9 @@ TEST_CASE("adem bench --matrix rebound --quick: the rebounding scene against a c
   // Case e's particle and speed (Table 3: r_p = 10 µm, U0 = 1.118 m/s).
   CHECK(b.at("scene").at("particle").at("radius").get<double>() == Approx(1e-5).epsilon(1e-12));
   CHECK(b.at("scene").at("deposition").at("velocity").get<double>() == Approx(1.118).epsilon(1e-12));
-  // The reference keeps the skips (a full run of this regime is unaffordable) and halves the step.
+  // The reference keeps the skips (a full run of this regime is unaffordable), halves the step and stays quiet
+  // for twice the default time before sleeping.
+  CHECK(b.at("reference_overrides") == json::array({"run.time_step_fraction=0.02", "run.sleep_periods=2"}));
   const json& ref = b.at("reference");
   CHECK(ref.at("skip_factor").get<double>() > 10.0);
   CHECK(ref.at("converged").get<bool>());

@@ -110,17 +110,25 @@ TEST_CASE("the resolved scene printed as TOML reads back to the same scene", "[c
   CHECK(to_json(back) == to_json(c));
 }
 
-TEST_CASE("a stored scene identity reads back with later keys at their defaults", "[config]") {
-  // A checkpoint stores scene_identity(); one written before a key existed must still match the same scene.
+TEST_CASE("a stored scene identity reads back with later keys at the values it ran with", "[config]") {
+  // A checkpoint stores scene_identity(); one written before a key existed must still match the scene it ran.
   SceneConfig c;
   resolve(c);
   auto j = nlohmann::json::parse(scene_identity(c));
   CHECK(scene_identity_read_back(j.dump()) == scene_identity(c));
+  // Before run.sleep_periods existed the quiet time was two periods: a checkpoint without the key is that scene,
+  // not today's default of one period.
+  REQUIRE(c.run.sleep_periods == 1.0);
   j["run"].erase("sleep_periods");  // as an older version wrote it
-  CHECK(scene_identity_read_back(j.dump()) == scene_identity(c));
-  SceneConfig other = c;
-  other.run.sleep_periods = 1.0;
-  CHECK(scene_identity_read_back(j.dump()) != scene_identity(other));  // the missing key is its default, 2
+  CHECK(scene_identity_read_back(j.dump()) != scene_identity(c));
+  SceneConfig two = c;
+  two.run.sleep_periods = 2.0;
+  CHECK(scene_identity_read_back(j.dump()) == scene_identity(two));
+  CHECK(legacy_defaults().run.sleep_periods == 2.0);
+  SceneConfig defaults;
+  CHECK(to_json(legacy_defaults()).dump() != to_json(defaults).dump());
+  defaults.run.sleep_periods = 2.0;
+  CHECK(to_json(legacy_defaults()).dump() == to_json(defaults).dump());  // the only key whose default changed
   auto unknown = j;
   unknown["run"]["colour"] = 3;
   CHECK(scene_identity_read_back(unknown.dump()).empty());

@@ -172,18 +172,19 @@ TEST_CASE("a full reference run (no skips) releases everything, comes to rest an
 
 TEST_CASE("run.sleep_periods sets the automatic quiet time in slowest ringing periods", "[deposition]") {
   // The automatic sleep time is sleep_periods × the slowest ringing period: the same run as that time given
-  // explicitly, and a different one from the default's two periods.
-  SceneConfig one = small_scene(30);
-  one.run.sleep_periods = 1.0;
-  resolve(one);
+  // explicitly, and a different one from the default's one period.
+  SceneConfig two = small_scene(30);
+  two.run.sleep_periods = 2.0;
+  resolve(two);
   SceneConfig explicit_time = small_scene(30);
-  explicit_time.run.sleep_time = 1.0 * Deposition(explicit_time).time_scales().slowest_ringing;
+  explicit_time.run.sleep_time = 2.0 * Deposition(explicit_time).time_scales().slowest_ringing;
   resolve(explicit_time);
-  Deposition a(one), b(explicit_time), c(small_scene(30));
+  REQUIRE(small_scene(30).run.sleep_periods == 1.0);
+  Deposition a(two), b(explicit_time), c(small_scene(30));
   REQUIRE(a.run());
   REQUIRE(b.run());
   REQUIRE(c.run());
   CHECK(same_state(a, b));
   CHECK_FALSE(same_state(a, c));
-  CHECK(a.stats().particle_steps < c.stats().particle_steps);  // shorter quiet time, fewer steps before sleeping
+  CHECK(c.stats().particle_steps < a.stats().particle_steps);  // shorter quiet time, fewer steps before sleeping
 }
