@@ -58,8 +58,8 @@ TEST_CASE("a quiet JKR dimer in free flight moves as the rigid body over 100 rad
   INFO("turned " << om.norm() * (t - ring) << " rad; position error " << pos_err / r << " r_p, velocity error "
                  << vel_err << " m/s, spin error x r " << spin_err * r << " m/s");
   // Measured: 1.1e-3 r_p, 9e-6 m/s, 1.1e-4 m/s (the DEM dimer's spins precess slightly off the rigid Ω). The
-  // bounds: a tenth of the skin in position; the sleep speed of this material (6.7e-4 m/s), the motion a sleeper
-  // gives up, in velocity and rim speed.
+  // bounds: 0.01 r_p in position (a fifth of the default neighbour skin, 0.05 r_p); the sleep speed of this
+  // material (6.7e-4 m/s), the motion a sleeper gives up, in velocity and rim speed.
   CHECK(pos_err < 0.01 * r);
   CHECK(vel_err < 6.7e-4);
   CHECK(spin_err * r < 6.7e-4);
