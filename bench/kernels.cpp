@@ -9,7 +9,8 @@
 //   - the whole engine per integrated particle-step: a small deposition scene run end to end, CPU time divided by
 //     the particle-steps it integrated (contacts, lists, sleep bookkeeping included);
 //   - memory per particle (the SoA rows of core::ParticleStore) and per contact (a core::ContactTable record,
-//     measured as the heap growth of the table per inserted pair, hash node and buckets included).
+//     measured as the heap growth of the table per inserted pair, hash node and buckets included);
+//   - the pair loop serial against two OpenMP threads, over 4 to 4096 pairs a step (where two cores would pay).
 // Run: build-dir/bench/adem_kernels [--benchmark_filter=...]; the figures are in docs/benchmarks.md.
 #include <benchmark/benchmark.h>
 #include <malloc.h>
@@ -158,6 +159,52 @@ void BM_ContactEvaluation(benchmark::State& state) {
 BENCHMARK(BM_ContactEvaluation<contact::JkrContact, true>)->Name("BM_ContactEvaluation/jkr");
 BENCHMARK(BM_ContactEvaluation<contact::JkrContact, false>)->Name("BM_ContactEvaluation/jkr-first");
 BENCHMARK(BM_ContactEvaluation<contact::HertzContact, false>)->Name("BM_ContactEvaluation/hertz");
+
+// The pair loop on two cores: one iteration = one step's contact evaluations over P pairs, each written to its
+// own slot (the buffered results a parallel loop needs: the engine's serial loop scatters the forces to both
+// particles and inserts or erases contact records as it goes), either serially (threads = 1) or split between
+// OpenMP threads (static schedule, one fork and join per step, as a parallel force loop would have). Wall time,
+// since the threads' CPU times add up. The P from which two threads pay is compared in docs/benchmarks.md
+// ("Threads") with the pairs the engine evaluates per step.
+void BM_PairLoop(benchmark::State& state) {
+  const auto n = static_cast<std::ptrdiff_t>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+#ifndef _OPENMP
+  if (threads > 1) {
+    state.SkipWithError("built without OpenMP");
+    return;
+  }
+#endif
+  const contact::PairConstants pc = case_a_pair();
+  const contact::JkrContact law{};
+  const auto s = pair_samples(pc, -1.0);
+  std::vector<contact::ContactHistory> h(static_cast<std::size_t>(n));
+  for (std::size_t k = 0; k < h.size(); ++k) {
+    const PairSample& p = s[k & (samples - 1)];
+    h[k].in_contact = true;
+    h[k].radius_root = std::sqrt(contact::jkr::contact_radius_ratio((pc.r_i + pc.r_j - p.dist) / pc.delta_C - 1e-6));
+  }
+  std::vector<contact::ContactForces> out(static_cast<std::size_t>(n));
+  const double dt = case_a_dt();
+  auto pair = [&](std::size_t k) {
+    const PairSample& p = s[k & (samples - 1)];
+    const contact::Kinematics kin = contact::sphere_sphere(p.d, p.dist, p.v_i, p.v_j, p.w_i, p.w_j, pc.r_i, pc.r_j);
+    contact::ContactHistory hk = h[k];  // every step starts from the same state
+    out[k] = law.evaluate(pc, kin, hk, dt);
+  };
+  for (auto _ : state) {
+    if (threads == 1) {  // the plain loop: no OpenMP runtime call at all
+      for (std::ptrdiff_t k = 0; k < n; ++k) pair(static_cast<std::size_t>(k));
+    } else {
+#pragma omp parallel for num_threads(threads) schedule(static)
+      for (std::ptrdiff_t k = 0; k < n; ++k) pair(static_cast<std::size_t>(k));
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * n);
+}
+BENCHMARK(BM_PairLoop)->ArgsProduct({{4, 16, 64, 256, 1024, 4096}, {1, 2}})->UseRealTime();
 
 // The engine's per-particle step work on N active particles (one iteration = one step over all of them).
 void BM_ParticleUpdate(benchmark::State& state) {
