@@ -855,8 +855,9 @@ void Deposition::check_health(std::uint32_t i) const {
   throw NumericalError(os.str());
 }
 
-// Quiet = speed and rim speed below the sleep threshold; it must last sleep_time (by default 2 of the slowest ringing
-// periods), which also bounds the net force: |F| < m·v_sleep/t_sleep, or the speed would leave the band.
+// Quiet = speed and rim speed below the sleep threshold; it must last sleep_time (by default run.sleep_periods = 1
+// of the slowest ringing periods), which also bounds the net force: |F| < m·v_sleep/t_sleep, or the speed would
+// leave the band.
 void Deposition::update_sleep(std::uint32_t i) {
   const double vs2 = sleep_v_ * sleep_v_;
   const double r = p_.radius[i];
