@@ -406,10 +406,11 @@ Matrix settings_matrix(bool quick) {
 // converged in the time step (half the default fraction) with the skips on and quiet for twice the default time:
 // a full reference here (sleep off: every settled particle integrated through rebound flights of tenths of a
 // second) costs more than 10 minutes per seed, and what the skips cost is the `settings` matrix's measurement.
-// The rows are the settings that change the collision itself (the time step, the reduced stiffness) and the
-// sleep, skin and flight settings that are cheaper than the defaults in the sticking scene (and sleep-time*2). The packings of one seed diverge completely after the first
-// rebounds, so φ and Z are ensemble means: at N = 50 one packing scatters by σ_φ ≈ 0.05, σ_Z ≈ 0.2, and 512
-// seeds bring the standard error of a difference to ≈ 0.003 in φ and 0.012 in Z, about half the goals.
+// The rows are the settings that change the collision itself (the time step, the reduced stiffness), the sleep,
+// skin and flight settings that were cheaper than the defaults in the sticking scene, and sleep-time*2. The
+// packings of one seed diverge completely after the first rebounds, so φ and Z are ensemble means: at N = 50 one
+// packing scatters by σ_φ ≈ 0.05, σ_Z ≈ 0.2, and 512 seeds bring the standard error of a difference to ≈ 0.003
+// in φ and 0.012 in Z, about half the goals.
 Matrix rebound_matrix(bool quick) {
   Matrix m;
   const scene::SceneConfig defaults;

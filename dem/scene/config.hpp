@@ -69,7 +69,7 @@ nlohmann::json to_json(const SceneConfig& cfg);
 std::string to_toml(const SceneConfig& cfg);
 // The scene a configuration describes, as one string (its JSON without the keys that only say how it is run:
 // run.checkpoint_interval and run.jkr_solver, which a resumed checkpoint or a rerun sweep may change). Keys
-// added by later versions compare at their defaults when read from an older file.
+// added by later versions compare at legacy_defaults() when read from an older file.
 std::string scene_identity(const SceneConfig& cfg);
 // The identity of a scene stored as an identity string by an earlier run (a checkpoint): its keys read back into
 // legacy_defaults(), so that keys added since compare at the values the run had. An unknown or mistyped key, or text

@@ -41,6 +41,18 @@ else
     || ko "edited plan: $(cat "$work/edited.err")"
 fi
 
+# 2c. a case folder from before run.sleep_periods existed ran with two quiet periods (scene::legacy_defaults), not
+# with this plan's default of one: refused
+cp "$work/local/cases/0002/case.toml" "$work/case2.toml"
+sed -i '/^sleep_periods = /d' "$work/local/cases/0002/case.toml"
+if "$adem" sweep --plan "$plans/smoke.toml" --out "$work/local" > /dev/null 2> "$work/legacy.err"; then
+  ko "a case run with two quiet periods was reused for a plan with one"
+else
+  grep -q "plan changed" "$work/legacy.err" && cmp -s "$work/first.csv" "$work/local/summary.csv" && ok \
+    || ko "legacy case: $(cat "$work/legacy.err")"
+fi
+cp "$work/case2.toml" "$work/local/cases/0002/case.toml"
+
 # 3. MPI ranks through mpirun (OpenMPI), when installed
 if command -v mpirun > /dev/null; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
