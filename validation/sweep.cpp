@@ -391,4 +391,12 @@ std::vector<int> write_summary(const SweepPlan& plan, const fs::path& out) {
   return missing;
 }
 
+std::vector<int> write_partial_summary(const SweepPlan& plan, const fs::path& out) {
+  std::vector<int> missing;
+  const nlohmann::json rows = merge_rows(plan, out, &missing);
+  io::write_text_atomically(out / "summary-partial.csv", rows_csv(plan, rows));
+  io::write_text_atomically(out / "summary-partial.json", rows.dump(2) + "\n");
+  return missing;
+}
+
 }  // namespace adem::validation

@@ -64,6 +64,10 @@ nlohmann::json merge_rows(const SweepPlan& plan, const std::filesystem::path& ou
 // Writes OUT/summary.csv and OUT/summary.json (atomically) from merge_rows. Returns the unfinished indices
 // (and writes nothing) when some case is not finished.
 std::vector<int> write_summary(const SweepPlan& plan, const std::filesystem::path& out);
+// Writes OUT/summary-partial.csv and OUT/summary-partial.json (atomically) from the cases finished so far, whatever
+// is missing (a long sweep looked at before its end; never mistaken for the full table). Returns the unfinished
+// indices.
+std::vector<int> write_partial_summary(const SweepPlan& plan, const std::filesystem::path& out);
 // The CSV text of merged rows (the columns above; numbers with 6 significant digits, wall time with 3).
 std::string rows_csv(const SweepPlan& plan, const nlohmann::json& rows);
 

@@ -41,6 +41,7 @@ struct SweepOptions {
   int case_index = -1;
   bool list = false;
   bool merge = false;
+  bool partial = false;
   bool quick = false;
 };
 
@@ -80,6 +81,15 @@ void run_sweep(const SweepOptions& o) {
     io::write_text_atomically(out / "plan.toml", text.str());
   }
 
+  if (o.partial) {  // --merge --partial: the table of what is finished so far, under its own name
+    const auto missing = validation::write_partial_summary(plan, out);
+    std::string list;
+    for (std::size_t k = 0; k < missing.size() && k < 20; ++k) list += (k ? " " : "") + validation::case_folder(missing[k]);
+    if (missing.size() > 20) list += " ...";
+    std::printf("merged %zu of %d cases into %s/summary-partial.{csv,json}%s%s\n", plan.cases.size() - missing.size(),
+                total, out.c_str(), missing.empty() ? "" : "; not finished: ", list.c_str());
+    return;
+  }
   const int jobs = o.jobs > 0 ? o.jobs
                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / rank.size);
   const CaseRun run = run_cases(plan, mine, out, o.merge ? 1 : jobs, prefix, !o.merge);
@@ -104,7 +114,10 @@ void register_sweep(CLI::App& app) {
   c->add_option("--case-index", o->case_index, "Run only this case (scheduler job arrays)");
   c->add_flag("--list", o->list, "List the expanded cases and exit");
   c->add_flag("--quick", o->quick, "The plan's reduced variant (its [quick] table)");
-  c->add_flag("--merge", o->merge, "Only merge the finished cases into the summary (no runs)");
+  CLI::Option* merge = c->add_flag("--merge", o->merge, "Only merge the finished cases into the summary (no runs)");
+  c->add_flag("--partial", o->partial,
+              "With --merge: write the cases finished so far to summary-partial.{csv,json} (whatever is missing)")
+      ->needs(merge);
   c->callback([o] { run_sweep(*o); });
 }
 

@@ -53,6 +53,19 @@ else
 fi
 cp "$work/case2.toml" "$work/local/cases/0002/case.toml"
 
+# 2d. --merge --partial: the finished cases so far, under their own name; the full table untouched
+mv "$work/local/cases/0002/summary.json" "$work/s2.json"
+"$adem" sweep --plan "$plans/smoke.toml" --out "$work/local" --merge --partial > "$work/partial.log" 2>&1
+rows=$(($(wc -l < "$work/local/summary-partial.csv") - 1))
+[ "$rows" = 3 ] && grep -q "merged 3 of 4 cases .*not finished: 0002" "$work/partial.log" \
+  && cmp -s "$work/first.csv" "$work/local/summary.csv" && ok || ko "partial merge: $rows rows, $(cat "$work/partial.log")"
+mv "$work/s2.json" "$work/local/cases/0002/summary.json"
+if "$adem" sweep --plan "$plans/smoke.toml" --out "$work/local" --partial > /dev/null 2> "$work/partial.err"; then
+  ko "--partial without --merge was accepted"
+else
+  grep -q -- "--partial requires --merge" "$work/partial.err" && ok || ko "--partial alone: $(cat "$work/partial.err")"
+fi
+
 # 3. MPI ranks through mpirun (OpenMPI), when installed
 if command -v mpirun > /dev/null; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
