@@ -11,6 +11,17 @@ pass=0
 fail=0
 ok() { pass=$((pass + 1)); }
 ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
+# refused WHAT PATTERN ARGS...: `adem ARGS` must fail with PATTERN on stderr and leave the merged table as it was.
+refused() {
+  local what=$1 pattern=$2
+  shift 2
+  if "$adem" "$@" > /dev/null 2> "$work/refused.err"; then
+    ko "$what was accepted"
+  else
+    grep -q -- "$pattern" "$work/refused.err" && cmp -s "$work/first.csv" "$work/local/summary.csv" && ok \
+      || ko "$what: $(cat "$work/refused.err")"
+  fi
+}
 # The merged CSV without the wall-time column (the only field that differs between identical runs).
 physics() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_time_s") w = i }
                      { s = ""; for (i = 1; i <= NF; i++) if (i != w) s = s $i ","; print s }' "$1"; }
@@ -34,23 +45,14 @@ grep -q "4 already finished, 0 to run" "$work/older.log" && ok || ko "an older c
 
 # 2b. an edited plan on the same folder: refused, the old results untouched
 sed 's/"deposition.velocity" = 2.0/"deposition.velocity" = 1.5/' "$plans/smoke.toml" > "$work/edited.toml"
-if "$adem" sweep --plan "$work/edited.toml" --out "$work/local" > /dev/null 2> "$work/edited.err"; then
-  ko "an edited plan reused the old case folders"
-else
-  grep -q "plan changed" "$work/edited.err" && cmp -s "$work/first.csv" "$work/local/summary.csv" && ok \
-    || ko "edited plan: $(cat "$work/edited.err")"
-fi
+refused "an edited plan on the old case folders" "plan changed" sweep --plan "$work/edited.toml" --out "$work/local"
 
 # 2c. a case folder from before run.sleep_periods existed ran with two quiet periods (scene::legacy_defaults), not
 # with this plan's default of one: refused
 cp "$work/local/cases/0002/case.toml" "$work/case2.toml"
 sed -i '/^sleep_periods = /d' "$work/local/cases/0002/case.toml"
-if "$adem" sweep --plan "$plans/smoke.toml" --out "$work/local" > /dev/null 2> "$work/legacy.err"; then
-  ko "a case run with two quiet periods was reused for a plan with one"
-else
-  grep -q "plan changed" "$work/legacy.err" && cmp -s "$work/first.csv" "$work/local/summary.csv" && ok \
-    || ko "legacy case: $(cat "$work/legacy.err")"
-fi
+refused "a case run with two quiet periods, for a plan with one" "plan changed" \
+  sweep --plan "$plans/smoke.toml" --out "$work/local"
 cp "$work/case2.toml" "$work/local/cases/0002/case.toml"
 
 # 2d. --merge --partial: the finished cases so far, under their own name; the full table untouched
@@ -60,11 +62,7 @@ rows=$(($(wc -l < "$work/local/summary-partial.csv") - 1))
 [ "$rows" = 3 ] && grep -q "merged 3 of 4 cases .*not finished: 0002" "$work/partial.log" \
   && cmp -s "$work/first.csv" "$work/local/summary.csv" && ok || ko "partial merge: $rows rows, $(cat "$work/partial.log")"
 mv "$work/s2.json" "$work/local/cases/0002/summary.json"
-if "$adem" sweep --plan "$plans/smoke.toml" --out "$work/local" --partial > /dev/null 2> "$work/partial.err"; then
-  ko "--partial without --merge was accepted"
-else
-  grep -q -- "--partial requires --merge" "$work/partial.err" && ok || ko "--partial alone: $(cat "$work/partial.err")"
-fi
+refused "--partial without --merge" "--partial requires --merge" sweep --plan "$plans/smoke.toml" --out "$work/local" --partial
 
 # 3. MPI ranks through mpirun (OpenMPI), when installed
 if command -v mpirun > /dev/null; then
