@@ -4,7 +4,9 @@
 // Each figure names the sweep plans it needs (validation/plans/*.toml); the plans run once into DIR/runs/<plan>
 // through the sweep runner (resumable: a rerun reuses finished cases) and the figures are computed from the
 // packings with the analysis library. --quick uses each plan's [quick] variant (fewer, smaller runs) into
-// DIR/runs/<plan>-quick.
+// DIR/runs/<plan>-quick. --min-ad X leaves out the cases below Ad = X (the RCP corner of the φ(U0, ω) grid takes
+// hours per run at full size, docs/reproduction.md): those figures are then partial, the notes and figures.json
+// say which cases were left out, and the plans' summary tables (which stand for whole plans) are not written.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -61,11 +63,25 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double paper_z_a = 3.915, paper_z_b = 1.113;
 constexpr double paper_theta_n = 0.879, paper_beta_n = 0.839, paper_theta_t = 0.848, paper_beta_t = 0.888;
 
+std::string fmt_g(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+// Ad = ω / (2 ρ_p U0² R), R = r_p / 2 (DESIGN §1.7), of a case's resolved scene.
+double case_ad(const validation::SweepCase& c) {
+  const auto& s = c.config;
+  return analysis::adhesion_parameter(s.material.work_of_adhesion, s.particle.density, s.deposition.velocity,
+                                      s.particle.radius);
+}
+
 struct Context {
   fs::path out;
   fs::path plans;
   bool quick = false;
   int jobs = 1;
+  double min_ad = 0.0;  // cases with Ad below this are left out (0: none)
   std::map<std::string, std::pair<validation::SweepPlan, fs::path>> ran;  // plan name → (plan, its run folder)
   std::vector<std::string> notes;                                        // for the index
 
@@ -75,13 +91,21 @@ struct Context {
     const fs::path file = plans / (name + ".toml");
     validation::SweepPlan p = validation::load_plan(file, quick);
     const fs::path dir = out / "runs" / (quick ? name + "-quick" : name);
+    const std::size_t planned = p.cases.size();
+    std::erase_if(p.cases, [&](const validation::SweepCase& c) { return case_ad(c) < min_ad; });
     std::vector<const validation::SweepCase*> all;
     for (const auto& c : p.cases) all.push_back(&c);
     const CaseRun r = run_cases(p, all, dir, jobs, "  ");
     if (!r.failed.empty())
       throw std::runtime_error("plan " + name + ": " + std::to_string(r.failed.size()) + " case(s) failed (logs in " +
                                dir.string() + "/cases/*/deposit.log)");
-    validation::write_summary(p, dir);
+    if (p.cases.size() == planned) {
+      validation::write_summary(p, dir);
+    } else {
+      notes.push_back("plan " + name + ": " + std::to_string(planned - p.cases.size()) + " of " +
+                      std::to_string(planned) + " cases below Ad = " + fmt_g(min_ad) +
+                      " left out (--min-ad); its figures are partial");
+    }
     return ran.emplace(name, std::make_pair(std::move(p), dir)).first->second;
   }
 };
@@ -544,6 +568,7 @@ struct FigureOptions {
   bool quick = false;
   bool list = false;
   int jobs = 0;
+  double min_ad = 0.0;
 };
 
 void run_figure(const FigureOptions& o) {
@@ -558,10 +583,12 @@ void run_figure(const FigureOptions& o) {
   if (chosen.empty()) throw InputError("", "unknown figure '" + o.name + "' (see adem figure --list)");
   if (o.out.empty()) throw InputError("out", "is required (the results folder)");
   if (!fs::exists(o.plans)) throw InputError("plans", "no plan folder " + o.plans);
+  if (!(o.min_ad >= 0.0) || !std::isfinite(o.min_ad)) throw InputError("min-ad", "must be a finite Ad >= 0");
   Context cx;
   cx.out = o.out;
   cx.plans = o.plans;
   cx.quick = o.quick;
+  cx.min_ad = o.min_ad;
   cx.jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const auto t0 = std::chrono::steady_clock::now();
   json index = json::array();
@@ -580,7 +607,7 @@ void run_figure(const FigureOptions& o) {
     std::printf("   -> %s/ (%.1f s)\n", dir.c_str(), s);
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  json j = {{"quick", o.quick}, {"figures", index}, {"seconds", total}, {"notes", cx.notes}};
+  json j = {{"quick", o.quick}, {"min_ad", o.min_ad}, {"figures", index}, {"seconds", total}, {"notes", cx.notes}};
   io::write_text_atomically(cx.out / "figures.json", j.dump(2) + "\n");
   for (const auto& n : cx.notes) std::printf("note: %s\n", n.c_str());
   std::printf("figures in %s (index: figures.json), %.0f s\n", cx.out.c_str(), total);
@@ -594,6 +621,7 @@ void register_figure(CLI::App& app) {
   c->add_flag("--quick", o->quick, "The plans' reduced variants (minutes instead of hours)");
   c->add_option("--plans", o->plans, "Folder of the sweep plans (default: the source tree's validation/plans)");
   c->add_option("--jobs", o->jobs, "Depositions run at once (0 = one per core)");
+  c->add_option("--min-ad", o->min_ad, "Leave out the cases below this Ad (partial figures; default 0: all)");
   c->add_flag("--list", o->list, "List the figures");
   c->callback([o] { run_figure(*o); });
 }

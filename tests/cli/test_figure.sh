@@ -30,6 +30,15 @@ grep -q '^a,48,2,' "$work/f/table3/table3.csv" && ok || ko "table3 case a: Ad 48
 [ "$(($(wc -l < "$work/f/phi-ad/phi_ad.csv") - 1))" = 10 ] && ok || ko "phi(Ad) should have the 8 + 2 runs"
 "$adem" figure table3 --plans "$plans" --out "$work/f" > "$work/log2" 2>&1
 grep -q "14 already finished, 0 to run" "$work/log2" && ok || ko "rerun did not reuse the runs: $(grep plan "$work/log2")"
+# --min-ad: the cases below it are left out (stand-in Table 3: d, e, g have Ad < 11), the note says so, and the
+# plan's whole-plan summary table is not written for the subset.
+"$adem" figure table3 --min-ad 11 --plans "$plans" --out "$work/m" > "$work/log3" 2>&1 || ko "--min-ad run failed: $(tail -3 "$work/log3")"
+[ "$(($(wc -l < "$work/m/table3/table3.csv") - 1))" = 4 ] && ok || ko "--min-ad 11: table3.csv should have a, b, c, f: $(cut -d, -f1 "$work/m/table3/table3.csv" | tr '\n' ' ')"
+grep -q "6 of 14 cases below Ad = 11 left out" "$work/log3" && ok || ko "--min-ad note missing: $(grep note "$work/log3")"
+[ ! -e "$work/m/runs/table3/summary.csv" ] && ok || ko "--min-ad wrote the whole-plan summary for a subset"
+grep -q '"min_ad": 11' "$work/m/figures.json" && ok || ko "figures.json does not record min_ad"
+if "$adem" figure table3 --min-ad -1 --plans "$plans" --out "$work/n" > /dev/null 2> "$work/err"; then ko "--min-ad -1 accepted"
+else [ "$(wc -l < "$work/err")" = 1 ] && grep -q "min-ad" "$work/err" && [ ! -e "$work/n" ] && ok || ko "bad --min-ad: $(cat "$work/err")"; fi
 if "$adem" figure nonsense --plans "$plans" --out "$work/g" > /dev/null 2> "$work/err"; then ko "unknown figure accepted"
 else [ "$(wc -l < "$work/err")" = 1 ] && [ ! -e "$work/g" ] && ok || ko "bad name: $(cat "$work/err")"; fi
 echo "$pass passed, $fail failed"
