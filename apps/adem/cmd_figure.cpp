@@ -205,7 +205,12 @@ void fig_phi_u_omega(Context& cx, const fs::path& dir) {
   std::ostringstream csv;
   csv << "radius_um,velocity_m_s,work_of_adhesion_mJ_m2,seed,adhesion_parameter,volume_fraction,coordination_number\n";
   for (const auto& r : rows) {
-    const auto& c = pr.first.cases.at(r["index"].get<std::size_t>());
+    // By the case's plan index, not its position: with --min-ad the plan holds only a subset of its cases.
+    const int index = r["index"].get<int>();
+    const auto it = std::find_if(pr.first.cases.begin(), pr.first.cases.end(),
+                                 [&](const validation::SweepCase& k) { return k.index == index; });
+    if (it == pr.first.cases.end()) throw std::runtime_error("phi-u-omega: no case " + std::to_string(index));
+    const auto& c = *it;
     csv << c.config.particle.radius * 1e6 << ',' << c.config.deposition.velocity << ','
         << c.config.material.work_of_adhesion * 1e3 << ',' << c.seed << ',' << r["adhesion_parameter"].get<double>()
         << ',' << r["volume_fraction"].get<double>() << ',' << r["coordination_number"].get<double>() << '\n';

@@ -37,6 +37,11 @@ grep -q "14 already finished, 0 to run" "$work/log2" && ok || ko "rerun did not 
 grep -q "6 of 14 cases below Ad = 11 left out" "$work/log3" && ok || ko "--min-ad note missing: $(grep note "$work/log3")"
 [ ! -e "$work/m/runs/table3/summary.csv" ] && ok || ko "--min-ad wrote the whole-plan summary for a subset"
 grep -q '"min_ad": 11' "$work/m/figures.json" && ok || ko "figures.json does not record min_ad"
+# --min-ad 40 over every figure, reusing the runs: φ(U0, ω) keeps r1's Ad 48, 133, 89 (a left-out case between
+# kept ones: cases are looked up by plan index, not by position in the subset).
+"$adem" figure all --min-ad 40 --plans "$plans" --out "$work/f" > "$work/log4" 2>&1 || ko "figure all --min-ad 40 failed: $(tail -3 "$work/log4")"
+[ "$(($(wc -l < "$work/f/phi-u-omega/phi_u_omega.csv") - 1))" = 3 ] && ok || ko "--min-ad 40: phi_u_omega.csv should have 3 runs: $(cat "$work/f/phi-u-omega/phi_u_omega.csv")"
+grep -q "5 of 8 cases below Ad = 40 left out" "$work/log4" && ok || ko "--min-ad 40 note missing: $(grep note "$work/log4")"
 if "$adem" figure table3 --min-ad -1 --plans "$plans" --out "$work/n" > /dev/null 2> "$work/err"; then ko "--min-ad -1 accepted"
 else [ "$(wc -l < "$work/err")" = 1 ] && grep -q "min-ad" "$work/err" && [ ! -e "$work/n" ] && ok || ko "bad --min-ad: $(cat "$work/err")"; fi
 if "$adem" figure nonsense --plans "$plans" --out "$work/g" > /dev/null 2> "$work/err"; then ko "unknown figure accepted"
