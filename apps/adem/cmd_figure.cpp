@@ -266,13 +266,21 @@ void fig_phi_ad(Context& cx, const fs::path& dir) {
   plot(cx, dir / "phi_ad.png", gp.str());
 }
 
-// Fig. 4: Z(Ad) with Z = a - b log10 Ad for Ad > 1 (paper: a = 3.915, b = 1.113).
+// Fig. 4: Z(Ad) with Z = a - b log10 Ad for Ad > 1 (paper: a = 3.915, b = 1.113). The paper also names an
+// asymptote for Ad > 20 (Z ≈ 2.09 above Ad = 100) that its line (1.69 at Ad = 100) cannot follow, so its fit
+// can only have seen the points below it: the fit over 1 ≤ Ad ≤ 20 (the window of the φ(Ad) fit) is reported
+// beside the DESIGN one ("below_asymptote" in z_ad_fit.json).
 void fig_z_ad(Context& cx, const fs::path& dir) {
   const auto runs = ensemble(cx);
   const auto fit = analysis::fit_coordination(runs);
+  analysis::EnsembleOptions window;
+  window.z_range = {1.0, 20.0};
+  const auto fit20 = analysis::fit_coordination(runs, window);
   io::write_text_atomically(dir / "z_ad.csv", analysis::ensemble_csv(runs));
   json j = analysis::to_json(fit);
   j["paper"] = {{"a", paper_z_a}, {"b", paper_z_b}};
+  j["below_asymptote"] = analysis::to_json(fit20);
+  j["below_asymptote"]["ad_range"] = {1.0, 20.0};
   io::write_text_atomically(dir / "z_ad_fit.json", j.dump(2) + "\n");
   std::ostringstream gp;
   gp << "set logscale x\nset xlabel 'Ad'\nset ylabel 'Z'\nset yrange [0:7]\nset arrow from 1, graph 0 to 1, graph 1 "
@@ -282,6 +290,9 @@ void fig_z_ad(Context& cx, const fs::path& dir) {
   if (fit.ok)
     gp << ", (x > 1 ? " << fit.a << " - " << fit.b << " * log10(x) : NaN) title 'adem fit " << fmt("%.3f", fit.a)
        << " - " << fmt("%.3f", fit.b) << " log10 Ad' lw 2 lc 'blue'";
+  if (fit20.ok)
+    gp << ", (x > 1 && x <= 20 ? " << fit20.a << " - " << fit20.b << " * log10(x) : NaN) title 'adem fit 1 <= Ad <= 20: "
+       << fmt("%.3f", fit20.a) << " - " << fmt("%.3f", fit20.b) << " log10 Ad' lw 2 dt 4 lc 'dark-green'";
   gp << ", 4 notitle dt 3 lc 'black', 6 notitle dt 3 lc 'black'\n";
   plot(cx, dir / "z_ad.png", gp.str());
 }
