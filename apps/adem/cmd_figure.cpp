@@ -501,7 +501,7 @@ void fig_unsigned_forces(Context& cx, const fs::path& dir) {
   io::write_text_atomically(dir / "force_tail_fits.md", md.str());
   std::printf("%s", md.str().c_str());
   std::ostringstream gp;
-  gp << "set multiplot layout 1,2\nset logscale xy\nset xlabel 'f'\nset ylabel 'P(f)'\nset key left bottom\n";
+  gp << "set multiplot layout 1,2\nset logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset xlabel 'f'\nset ylabel 'P(f)'\nset key left bottom\n";
   for (const char* kind : {"normal", "tangential"}) {
     gp << "set title '" << kind << "'\nplot ";
     int k = 0;
