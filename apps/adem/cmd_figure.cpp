@@ -7,6 +7,8 @@
 // DIR/runs/<plan>-quick. --min-ad X leaves out the cases below Ad = X (the RCP corner of the φ(U0, ω) grid takes
 // hours per run at full size, docs/reproduction.md): those figures are then partial, the notes and figures.json
 // say which cases were left out, and the plans' summary tables (which stand for whole plans) are not written.
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -551,11 +553,12 @@ void fig_table1(Context& cx, const fs::path& dir) {
 
 // Fig. 10: the two-particle equilibrium diagram (adem equilibrium diagram, same defaults).
 void fig_equilibrium(Context&, const fs::path& dir) {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  const std::string cmd = "'" + exe.string() + "' equilibrium diagram --out '" + dir.string() + "' > '" +
+  // This very binary through /proc/<our pid>/exe (we wait for the shell, so it stays valid): it runs even when
+  // the file on disk has been rebuilt or deleted since we started (as in the sweep runner).
+  const std::string exe = "/proc/" + std::to_string(::getpid()) + "/exe";
+  const std::string cmd = "'" + exe + "' equilibrium diagram --out '" + dir.string() + "' > '" +
                           (dir / "equilibrium.log").string() + "' 2>&1";
-  if (ec || std::system(cmd.c_str()) != 0) throw std::runtime_error("the equilibrium diagram failed (see " + (dir / "equilibrium.log").string() + ")");
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("the equilibrium diagram failed (see " + (dir / "equilibrium.log").string() + ")");
 }
 
 struct Figure {

@@ -42,10 +42,17 @@ Rank launcher_rank() {
 
 namespace {
 
+// The cases run the very binary of the sweep: spawning /proc/self/exe (resolved in the child, which shares the
+// parent's executable until its exec) works even when the file on disk has been rebuilt or deleted meanwhile, so
+// one sweep never mixes two builds. The readable path is only the child's argv[0] and the name in messages.
+const char* const self_exe = "/proc/self/exe";
+
 fs::path self_executable() {
   std::error_code ec;
-  fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  std::string p = fs::read_symlink(self_exe, ec).string();
   if (ec) throw std::runtime_error("cannot locate the adem executable (/proc/self/exe)");
+  const std::string deleted = " (deleted)";
+  if (p.size() > deleted.size() && p.ends_with(deleted)) p.resize(p.size() - deleted.size());
   return p;
 }
 
@@ -66,7 +73,7 @@ pid_t start_case(const fs::path& exe, const validation::SweepCase& c, const fs::
   posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, self_exe, &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) throw std::runtime_error("cannot start " + exe.string() + " for case " + std::to_string(c.index));
   return pid;
@@ -127,7 +134,7 @@ CaseRun run_cases(const validation::SweepPlan& plan, const std::vector<const val
   std::fflush(stdout);
   const fs::path exe = self_executable();
   std::map<pid_t, const validation::SweepCase*> running;
-    std::size_t next = 0;
+  std::size_t next = 0;
   int done = 0;
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < jobs) {

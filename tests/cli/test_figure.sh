@@ -46,6 +46,15 @@ grep -q '"min_ad": 11' "$work/m/figures.json" && ok || ko "figures.json does not
 "$adem" figure all --min-ad 40 --plans "$plans" --out "$work/f" > "$work/log4" 2>&1 || ko "figure all --min-ad 40 failed: $(tail -3 "$work/log4")"
 [ "$(($(wc -l < "$work/f/phi-u-omega/phi_u_omega.csv") - 1))" = 3 ] && ok || ko "--min-ad 40: phi_u_omega.csv should have 3 runs: $(cat "$work/f/phi-u-omega/phi_u_omega.csv")"
 grep -q "5 of 8 cases below Ad = 40 left out" "$work/log4" && ok || ko "--min-ad 40 note missing: $(grep note "$work/log4")"
+# The binary deleted (or rebuilt) while a figure run is going: every case and the equilibrium diagram still run
+# on the binary that started (spawned through /proc/self/exe), not on whatever is at the path now.
+cp "$adem" "$work/adem-copy"
+"$work/adem-copy" figure all --jobs 1 --plans "$plans" --out "$work/d" > "$work/log5" 2>&1 &
+runner=$!
+for _ in $(seq 200); do [ -d "$work/d/runs" ] && break; sleep 0.05; done
+rm -f "$work/adem-copy"
+wait "$runner" && [ -s "$work/d/figures.json" ] && [ -s "$work/d/equilibrium/equilibrium_lines.csv" ] && ok \
+  || ko "figure run with its binary deleted: $(tail -2 "$work/log5")"
 if "$adem" figure table3 --min-ad -1 --plans "$plans" --out "$work/n" > /dev/null 2> "$work/err"; then ko "--min-ad -1 accepted"
 else [ "$(wc -l < "$work/err")" = 1 ] && grep -q "min-ad" "$work/err" && [ ! -e "$work/n" ] && ok || ko "bad --min-ad: $(cat "$work/err")"; fi
 if "$adem" figure nonsense --plans "$plans" --out "$work/g" > /dev/null 2> "$work/err"; then ko "unknown figure accepted"
