@@ -85,10 +85,13 @@ struct Context {
   int jobs = 1;
   double min_ad = 0.0;  // cases with Ad below this are left out (0: none)
   std::map<std::string, std::pair<validation::SweepPlan, fs::path>> ran;  // plan name → (plan, its run folder)
-  std::vector<std::string> notes;                                        // for the index
+  std::map<std::string, std::string> plan_notes;  // plan name → what --min-ad left out of it
+  std::set<std::string> used;                     // the plans the current figure asked for
+  std::vector<std::string> notes;                 // the current figure's other notes (gnuplot failures)
 
   // Runs (or reuses) a plan and returns it with its folder.
   const std::pair<validation::SweepPlan, fs::path>& plan(const std::string& name) {
+    used.insert(name);
     if (auto it = ran.find(name); it != ran.end()) return it->second;
     const fs::path file = plans / (name + ".toml");
     validation::SweepPlan p = validation::load_plan(file, quick);
@@ -111,9 +114,9 @@ struct Context {
     if (p.cases.size() == planned) {
       validation::write_summary(p, dir);
     } else {
-      notes.push_back("plan " + name + ": " + std::to_string(planned - p.cases.size()) + " of " +
-                      std::to_string(planned) + " cases below Ad = " + fmt_g(min_ad) +
-                      " left out (--min-ad); its figures are partial");
+      plan_notes[name] = "plan " + name + ": " + std::to_string(planned - p.cases.size()) + " of " +
+                         std::to_string(planned) + " cases below Ad = " + fmt_g(min_ad) +
+                         " left out (--min-ad); its figures are partial";
     }
     return ran.emplace(name, std::make_pair(std::move(p), dir)).first->second;
   }
@@ -616,26 +619,48 @@ void run_figure(const FigureOptions& o) {
   cx.quick = o.quick;
   cx.min_ad = o.min_ad;
   cx.jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  // The folder's index: the figures made now replace their entries, the others stay as an earlier run into the
+  // same folder left them (each entry says with which --quick and --min-ad it was made, and what was left out).
+  std::map<std::string, json> entries;
+  const fs::path index_file = cx.out / "figures.json";
+  if (fs::exists(index_file)) {
+    std::ifstream in(index_file);
+    const json old = json::parse(in, nullptr, false);
+    if (old.is_object() && old.contains("figures") && old["figures"].is_array())
+      for (const auto& e : old["figures"])
+        if (e.is_object() && e.contains("figure") && e["figure"].is_string()) entries[e["figure"].get<std::string>()] = e;
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  json index = json::array();
+  std::vector<std::string> said;
   for (const auto* f : chosen) {
     const fs::path dir = cx.out / f->name;
     fs::create_directories(dir);
     std::printf("== %s: %s\n", f->name, f->what);
     std::fflush(stdout);
+    cx.used.clear();
+    cx.notes.clear();
     const auto t = std::chrono::steady_clock::now();
     f->make(cx, dir);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     std::vector<std::string> files;
     for (const auto& e : fs::directory_iterator(dir)) files.push_back(e.path().filename().string());
     std::sort(files.begin(), files.end());
-    index.push_back({{"figure", f->name}, {"what", f->what}, {"dir", f->name}, {"files", files}, {"seconds", s}});
+    std::vector<std::string> notes;
+    for (const auto& p : cx.used)
+      if (auto it = cx.plan_notes.find(p); it != cx.plan_notes.end()) notes.push_back(it->second);
+    notes.insert(notes.end(), cx.notes.begin(), cx.notes.end());
+    for (const auto& n : notes)
+      if (std::find(said.begin(), said.end(), n) == said.end()) said.push_back(n);
+    entries[f->name] = {{"figure", f->name}, {"what", f->what},   {"dir", f->name},      {"files", files},
+                        {"seconds", s},      {"quick", o.quick}, {"min_ad", o.min_ad}, {"notes", notes}};
     std::printf("   -> %s/ (%.1f s)\n", dir.c_str(), s);
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  json j = {{"quick", o.quick}, {"min_ad", o.min_ad}, {"figures", index}, {"seconds", total}, {"notes", cx.notes}};
-  io::write_text_atomically(cx.out / "figures.json", j.dump(2) + "\n");
-  for (const auto& n : cx.notes) std::printf("note: %s\n", n.c_str());
+  json index = json::array();
+  for (const auto& f : figures)
+    if (auto it = entries.find(f.name); it != entries.end()) index.push_back(it->second);
+  io::write_text_atomically(index_file, json{{"figures", index}, {"seconds", total}}.dump(2) + "\n");
+  for (const auto& n : said) std::printf("note: %s\n", n.c_str());
   std::printf("figures in %s (index: figures.json), %.0f s\n", cx.out.c_str(), total);
 }
 

@@ -34,6 +34,9 @@ grep -q '^a,48,2,' "$work/f/table3/table3.csv" && ok || ko "table3 case a: Ad 48
   && ok || ko "z_ad_fit.json: expected 10 and 3 points: $(cat "$work/f/z-ad/z_ad_fit.json")"
 "$adem" figure table3 --plans "$plans" --out "$work/f" > "$work/log2" 2>&1
 grep -q "14 already finished, 0 to run" "$work/log2" && ok || ko "rerun did not reuse the runs: $(grep plan "$work/log2")"
+# One figure made again into the folder of `figure all` replaces its own entry of the index and keeps the others.
+[ "$(grep -c '"figure":' "$work/f/figures.json")" = "$("$adem" figure --list | wc -l)" ] && ok \
+  || ko "figure table3 into a figure-all folder dropped index entries: $(grep '"figure":' "$work/f/figures.json")"
 # --min-ad: the cases below it are left out (stand-in Table 3: d, e, g have Ad < 11), the note says so, and the
 # plan's whole-plan summary table is not written for the subset.
 "$adem" figure table3 --min-ad 11 --plans "$plans" --out "$work/m" > "$work/log3" 2>&1 || ko "--min-ad run failed: $(tail -3 "$work/log3")"
@@ -46,6 +49,7 @@ grep -q '"min_ad": 11' "$work/m/figures.json" && ok || ko "figures.json does not
 "$adem" figure all --min-ad 40 --plans "$plans" --out "$work/f" > "$work/log4" 2>&1 || ko "figure all --min-ad 40 failed: $(tail -3 "$work/log4")"
 [ "$(($(wc -l < "$work/f/phi-u-omega/phi_u_omega.csv") - 1))" = 3 ] && ok || ko "--min-ad 40: phi_u_omega.csv should have 3 runs: $(cat "$work/f/phi-u-omega/phi_u_omega.csv")"
 grep -q "5 of 8 cases below Ad = 40 left out" "$work/log4" && ok || ko "--min-ad 40 note missing: $(grep note "$work/log4")"
+grep -q "5 of 8 cases below Ad = 40 left out" "$work/f/figures.json" && ok || ko "--min-ad 40 note not in the index"
 # The binary deleted (or rebuilt) while a figure run is going: every case and the equilibrium diagram still run
 # on the binary that started (spawned through /proc/self/exe), not on whatever is at the path now.
 cp "$adem" "$work/adem-copy"
