@@ -23,6 +23,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "analysis/ensemble.hpp"
 #include "analysis/readers.hpp"
@@ -214,15 +215,31 @@ void fig_structure(Context& cx, const fs::path& dir) {
 void fig_phi_u_omega(Context& cx, const fs::path& dir) {
   const auto& pr = cx.plan("phi-u-omega");
   const json rows = rows_of(pr);
-  std::ostringstream csv;
-  csv << "radius_um,velocity_m_s,work_of_adhesion_mJ_m2,seed,adhesion_parameter,volume_fraction,coordination_number\n";
+  // One row per run, grouped by (r_p, ω) and sorted by U0 within a group: gnuplot then draws each ω as one
+  // unbroken line (rows of other groups between two points would break it).
+  struct Row {
+    const validation::SweepCase* c;
+    const json* r;
+  };
+  std::vector<Row> sorted;
   for (const auto& r : rows) {
     // By the case's plan index, not its position: with --min-ad the plan holds only a subset of its cases.
     const int index = r["index"].get<int>();
     const auto it = std::find_if(pr.first.cases.begin(), pr.first.cases.end(),
                                  [&](const validation::SweepCase& k) { return k.index == index; });
     if (it == pr.first.cases.end()) throw std::runtime_error("phi-u-omega: no case " + std::to_string(index));
-    const auto& c = *it;
+    sorted.push_back({&*it, &r});
+  }
+  const auto key = [](const Row& x) {
+    const auto& k = x.c->config;
+    return std::make_tuple(k.particle.radius, -k.material.work_of_adhesion, k.deposition.velocity, x.c->seed);
+  };
+  std::stable_sort(sorted.begin(), sorted.end(), [&](const Row& a, const Row& b) { return key(a) < key(b); });
+  std::ostringstream csv;
+  csv << "radius_um,velocity_m_s,work_of_adhesion_mJ_m2,seed,adhesion_parameter,volume_fraction,coordination_number\n";
+  for (const auto& [cp, rp] : sorted) {
+    const auto& c = *cp;
+    const json& r = *rp;
     csv << c.config.particle.radius * 1e6 << ',' << c.config.deposition.velocity << ','
         << c.config.material.work_of_adhesion * 1e3 << ',' << c.seed << ',' << r["adhesion_parameter"].get<double>()
         << ',' << r["volume_fraction"].get<double>() << ',' << r["coordination_number"].get<double>() << '\n';
@@ -230,15 +247,17 @@ void fig_phi_u_omega(Context& cx, const fs::path& dir) {
   const fs::path f = dir / "phi_u_omega.csv";
   io::write_text_atomically(f, csv.str());
   std::ostringstream gp;
-  gp << "set multiplot layout 2,2\nset logscale x\nset xlabel 'U0 [m/s]'\nset ylabel 'phi'\nset yrange [0:0.7]\n"
-        "set xrange [0.3:15]\n"
-        "set key left top font ',8'\n";
+  // The key in a band above the data (φ ≤ φ_RCP ≈ 0.64), so that it hides no point; each ω a line in U0
+  // (`smooth unique`: sorted by U0, the seeds of one speed averaged).
+  gp << "set multiplot layout 2,2\nset logscale x\nset xlabel 'U0 [m/s]'\nset ylabel 'phi'\nset yrange [0:0.9]\n"
+        "set ytics 0, 0.1, 0.7\nset xrange [0.3:15]\n"
+        "set key left top horizontal maxrows 3 font ',8'\n";
   for (double rp : {1.0, 5.0, 10.0, 50.0}) {
     gp << "set title 'r_p = " << rp << " um'\nplot ";
     bool first = true;
     for (double w : {30.0, 20.0, 10.0, 5.0, 1.0, 0.1}) {
       gp << (first ? "" : ", ") << "'" << abs(f) << "' every ::1 using ($1 == " << rp << " && abs($3 - " << w
-         << ") < 1e-9 ? $2 : NaN):6 with linespoints title 'w = " << w << " mJ/m2'";
+         << ") < 1e-9 ? $2 : NaN):6 smooth unique with linespoints title 'w = " << w << " mJ/m2'";
       first = false;
     }
     if (rp == 1.0) gp << ", '-' using 1:2 with points pt 6 ps 2 lc 'black' title 'paper (10 m/s, 30 mJ/m2)'\n10,0.582\ne\n";
