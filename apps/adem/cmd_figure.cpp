@@ -100,9 +100,9 @@ struct Context {
     const std::size_t planned = p.cases.size();
     std::erase_if(p.cases, [&](const validation::SweepCase& c) { return case_ad(c) < min_ad; });
     // Lowest Ad first: the cost of a deposition grows steeply as Ad falls (docs/reproduction.md), and starting
-    // the longest runs first keeps the cores busy to the end (on the 38 cases of the φ(U0, ω) grid above Ad = 0.3
-    // the measured run times give 1778 s on two cores in this order against 1975 s in plan order). The packings
-    // do not depend on the order: each case is its own process with its own seed.
+    // the longest runs first keeps the cores busy to the end (measured on the 38 cases of the φ(U0, ω) grid above
+    // Ad = 0.3 on two cores: the wall time was half the summed run times in this order, 1.11 times that in plan
+    // order). The packings do not depend on the order: each case is its own process with its own seed.
     std::vector<const validation::SweepCase*> all;
     for (const auto& c : p.cases) all.push_back(&c);
     std::stable_sort(all.begin(), all.end(), [](const validation::SweepCase* a, const validation::SweepCase* b) {
