@@ -70,6 +70,14 @@ void run_deposit(const DepositOptions& o) {
     dep.load(ckpt);
   }
   if (o.until > 0.0) dep.stop_at(o.until);
+  const double du = scene::gravity_velocity_increment(cfg.deposition);
+  if (!o.quiet && du > scene::paper_velocity_increment_max)
+    std::fprintf(stderr,
+                 "adem: note: falling H = %.3g m raises the impact speed by dU = %.1f %% over U0 (the paper keeps dU < "
+                 "4 %%; deposition.release_height <= %.3g m would)\n",
+                 cfg.deposition.release_height, 100.0 * du,
+                 scene::release_height_for_increment(cfg.deposition.velocity, cfg.deposition.gravity,
+                                                        scene::paper_velocity_increment_max));
   fs::create_directories(dir);
   const bool tty = !o.quiet && ::isatty(STDERR_FILENO);
   // A log (batch job, redirected stderr) gets a plain line now and then instead of the rewritten one.

@@ -86,7 +86,7 @@ struct Context {
   int jobs = 1;
   double min_ad = 0.0;  // cases with Ad below this are left out (0: none)
   std::map<std::string, std::pair<validation::SweepPlan, fs::path>> ran;  // plan name → (plan, its run folder)
-  std::map<std::string, std::string> plan_notes;  // plan name → what --min-ad left out of it
+  std::map<std::string, std::vector<std::string>> plan_notes;  // plan name → what --min-ad left out, the ΔU check
   std::set<std::string> used;                     // the plans the current figure asked for
   std::vector<std::string> notes;                 // the current figure's other notes (gnuplot failures)
 
@@ -115,9 +115,26 @@ struct Context {
     if (p.cases.size() == planned) {
       validation::write_summary(p, dir);
     } else {
-      plan_notes[name] = "plan " + name + ": " + std::to_string(planned - p.cases.size()) + " of " +
-                         std::to_string(planned) + " cases below Ad = " + fmt_g(min_ad) +
-                         " left out (--min-ad); its figures are partial";
+      plan_notes[name].push_back("plan " + name + ": " + std::to_string(planned - p.cases.size()) + " of " +
+                                 std::to_string(planned) + " cases below Ad = " + fmt_g(min_ad) +
+                                 " left out (--min-ad); its figures are partial");
+    }
+    // The paper keeps the gravity velocity increment ΔU of the fall below 4 % (Sec. 2.2); at H = 4 L the large,
+    // slow releases exceed it (r_p = 50 µm at U0 = 0.5 m/s: 14.6 %), so their impacts are faster than U0 and their
+    // Ad is nominal. Said, not changed (docs/deposition.md).
+    std::size_t over = 0;
+    double worst = 0.0;
+    for (const auto& c : p.cases) {
+      const double du = scene::gravity_velocity_increment(c.config.deposition);
+      if (du > scene::paper_velocity_increment_max) ++over;
+      worst = std::max(worst, du);
+    }
+    if (over > 0) {
+      char pct[16];
+      std::snprintf(pct, sizeof pct, "%.1f", 100.0 * worst);
+      plan_notes[name].push_back("plan " + name + ": " + std::to_string(over) + " of " + std::to_string(p.cases.size()) +
+                                 " cases fall with a gravity velocity increment dU above the paper's 4 % (up to " +
+                                 pct + " %; their impacts are faster than U0)");
     }
     return ran.emplace(name, std::make_pair(std::move(p), dir)).first->second;
   }
@@ -666,7 +683,8 @@ void run_figure(const FigureOptions& o) {
     std::sort(files.begin(), files.end());
     std::vector<std::string> notes;
     for (const auto& p : cx.used)
-      if (auto it = cx.plan_notes.find(p); it != cx.plan_notes.end()) notes.push_back(it->second);
+      if (auto it = cx.plan_notes.find(p); it != cx.plan_notes.end())
+        notes.insert(notes.end(), it->second.begin(), it->second.end());
     notes.insert(notes.end(), cx.notes.begin(), cx.notes.end());
     for (const auto& n : notes)
       if (std::find(said.begin(), said.end(), n) == said.end()) said.push_back(n);

@@ -64,6 +64,8 @@ nlohmann::json deposit_summary(const scene::Deposition& dep, double wall_time_s,
   }
   s["adhesion_parameter"] = cfg.material.work_of_adhesion /
                             (2.0 * cfg.particle.density * cfg.deposition.velocity * cfg.deposition.velocity * R);
+  // The paper's ΔU (Sec. 2.2) over the release height H: below 4 % the impact speed is U0 and Ad is the impact's.
+  s["gravity_velocity_increment"] = scene::gravity_velocity_increment(cfg.deposition);
   s["simulated_time_s"] = dep.time();
   s["time_step_s"] = dep.time_step();
   s["wall_time_s"] = wall_time_s;

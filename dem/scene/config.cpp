@@ -51,6 +51,7 @@ std::vector<Key> keys(SceneConfig& c) {
       {"deposition.release_height", &d.release_height, "release height H [m]; 0 = 4 L"},
       {"deposition.mode", &d.mode, "release protocol: sequential | stream"},
       {"deposition.release_period", &d.release_period, "stream mode: time between releases [s]"},
+      {"deposition.gravity", &d.gravity, "gravitational acceleration g [m/s^2] along -z (> 0; the paper: 9.81)"},
       {"run.seed", &r.seed, "random seed (release positions)"},
       {"run.time_step_fraction", &r.time_step_fraction, "dt = fraction x shortest contact period"},
       {"run.time_step", &r.time_step, "fixed time step [s]; 0 = derived from the fraction"},
@@ -199,6 +200,7 @@ void resolve(SceneConfig& cfg) {
   check::non_negative("deposition.box_length", d.box_length, "m");
   check::non_negative("deposition.release_height", d.release_height, "m");
   check::non_negative("deposition.release_period", d.release_period, "s");
+  check::positive("deposition.gravity", d.gravity, "m/s^2");
   if (d.box_length == 0.0) d.box_length = 20.0 * rp;
   if (d.box_length < 4.0 * rp)
     throw InputError("deposition.box_length", "must be >= 4 r_p (" + check::format_value(4.0 * rp) + " m), got " +
@@ -232,13 +234,21 @@ void resolve(SceneConfig& cfg) {
     // Generous: every particle may fall the whole release height, bounce like a ball on a floor with the
     // restitution e (total flight of all rebounds 2U/g · e/(1 - e) at impact speed U, at least one full-speed
     // rebound 2U/g; e capped at 0.99), and take a millisecond to settle. Rebounds cost no steps (analytic flight).
-    const double fall = std::sqrt(2.0 * (d.release_height + d.box_length) / contact::gravity);
-    const double impact = std::sqrt(d.velocity * d.velocity + 2.0 * contact::gravity * (d.release_height + d.box_length));
+    const double fall = std::sqrt(2.0 * (d.release_height + d.box_length) / d.gravity);
+    const double impact = std::sqrt(d.velocity * d.velocity + 2.0 * d.gravity * (d.release_height + d.box_length));
     const double e = std::min(cfg.material.restitution, 0.99);
-    const double rebounds = 2.0 * impact / contact::gravity * std::max(1.0, e / (1.0 - e));
+    const double rebounds = 2.0 * impact / d.gravity * std::max(1.0, e / (1.0 - e));
     r.max_time = static_cast<double>(d.count) * (std::min(fall, d.release_height / d.velocity) + rebounds + 1e-3) +
                  (cfg.release_mode() == ReleaseMode::stream ? static_cast<double>(d.count) * d.release_period : 0.0);
   }
+}
+
+double gravity_velocity_increment(const DepositionParams& d) {
+  return std::sqrt(1.0 + 2.0 * d.gravity * d.release_height / (d.velocity * d.velocity)) - 1.0;
+}
+
+double release_height_for_increment(double velocity, double gravity, double increment) {
+  return velocity * velocity * ((1.0 + increment) * (1.0 + increment) - 1.0) / (2.0 * gravity);
 }
 
 std::string scene_identity(const SceneConfig& cfg) {

@@ -23,6 +23,7 @@ struct DepositionParams {
   double release_height = 0.0;     // H [m]; 0 -> 4 L (a particle starts at max(H, z_top + 2 r_p))
   std::string mode = "sequential"; // sequential | stream
   double release_period = 0.0;     // stream mode [s]; 0 -> the time to fall one diameter at U0... see resolve()
+  double gravity = contact::gravity;  // g [m/s²] along -z (the paper: 9.81); > 0, so that every rebound comes back
 };
 
 struct RunParams {
@@ -79,6 +80,16 @@ std::string scene_identity_read_back(const std::string& stored);
 // default changed after the key was added (run.sleep_periods: 2, the quiet time before 2026-12-19). Older scene
 // files, checkpoints and sweep cases are read into this, so that they keep meaning the scene they ran.
 SceneConfig legacy_defaults();
+// The paper's gravity check (Sec. 2.2): the relative velocity increment ΔU = (U - U0)/U0 of a release falling
+// the injection height H under the scene's gravity g, U = sqrt(U0² + 2 g H). The paper keeps ΔU < 4 % in every run, so that the
+// impact speed is U0 and Ad is the impact's; with H = 4 L = 80 r_p that needs U0 > sqrt(2 g H / 0.0816), about
+// 0.98 m/s at r_p = 50 µm (docs/deposition.md). Needs a resolved configuration (H, U0 > 0).
+double gravity_velocity_increment(const DepositionParams& d);
+// The paper's bound on it (Sec. 2.2).
+inline constexpr double paper_velocity_increment_max = 0.04;
+// The largest release height that keeps ΔU below `increment` at the release speed U0 and gravity g:
+// H = U0² ((1 + ΔU)² - 1) / (2 g).
+double release_height_for_increment(double velocity, double gravity, double increment);
 // Every key with its one-line description (for --help and the docs).
 std::vector<std::pair<std::string, std::string>> key_descriptions();
 

@@ -17,12 +17,10 @@
 namespace adem::scene {
 
 using core::State;
-using contact::gravity;
 
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-const Vec3 g_vec(0.0, 0.0, -gravity);
 
 contact::TimeScales min_scales(const contact::TimeScales& a, const contact::TimeScales& b) {
   contact::TimeScales t;
@@ -38,10 +36,10 @@ contact::TimeScales min_scales(const contact::TimeScales& a, const contact::Time
 }
 
 // Positive root τ of z0 + vz τ - ½ g τ² = z_target, for z0 > z_target (the particle gets there on the way down).
-double time_to_height(double z0, double vz, double z_target) {
+double time_to_height(double z0, double vz, double z_target, double g) {
   const double drop = z0 - z_target;
   if (drop <= 0.0) return 0.0;
-  return (vz + std::sqrt(vz * vz + 2.0 * gravity * drop)) / gravity;
+  return (vz + std::sqrt(vz * vz + 2.0 * g * drop)) / g;
 }
 
 // The speed below which a particle counts as settled: its kinetic energy is a small fraction of the smallest
@@ -68,6 +66,8 @@ double settled_speed(const contact::PairConstants& pp, const contact::PairConsta
 }  // namespace
 
 Deposition::Deposition(const SceneConfig& cfg) : cfg_(cfg) {
+  g_ = cfg_.deposition.gravity;
+  g_vec_ = Vec3(0.0, 0.0, -g_);
   // The pair constants of the material actually run: E/k with the compensations (docs/parameters.md).
   const contact::Material m = contact::reduce_stiffness(cfg_.material, cfg_.run.stiffness_reduction);
   model_ = m.work_of_adhesion > 0.0 ? cfg_.normal_model() : contact::NormalModel::hertz;
@@ -76,7 +76,7 @@ Deposition::Deposition(const SceneConfig& cfg) : cfg_(cfg) {
   pw_ = contact::make_plane_pair(m, cfg_.particle);
   const auto& d = cfg_.deposition;
   // The fastest impact: a release at U0 falling the whole release height.
-  const double v_impact = std::sqrt(d.velocity * d.velocity + 2.0 * gravity * d.release_height);
+  const double v_impact = std::sqrt(d.velocity * d.velocity + 2.0 * g_ * d.release_height);
   ts_ = min_scales(contact::time_scales(pp_, model_, v_impact), contact::time_scales(pw_, model_, v_impact));
   dt_ = cfg_.run.time_step > 0.0 ? cfg_.run.time_step : cfg_.run.time_step_fraction * ts_.shortest();
   if (dt_ > ts_.stability_limit)
@@ -92,7 +92,7 @@ Deposition::Deposition(const SceneConfig& cfg) : cfg_(cfg) {
   cutoff_ = 2.0 * r + range_ + skin_;
   sleep_v_ = cfg_.run.sleep_velocity > 0.0 ? cfg_.run.sleep_velocity : settled_speed(pp_, pw_, cfg_);
   sleep_time_ = cfg_.run.sleep_time > 0.0 ? cfg_.run.sleep_time : cfg_.run.sleep_periods * ts_.slowest_ringing;
-  const double weight = cfg_.particle.mass() * gravity;
+  const double weight = cfg_.particle.mass() * g_;
   wake_force_ = cfg_.run.wake_force_fraction * std::max(pp_.F_C, weight);
 
   const auto n = static_cast<std::size_t>(d.count);
@@ -179,11 +179,11 @@ void Deposition::release_next() {
   p_.x[i] = x;
   p_.v[i] = Vec3(0.0, 0.0, -cfg_.deposition.velocity);
   p_.w[i] = Vec3::Zero();
-  p_.f[i] = p_.mass[i] * g_vec;
+  p_.f[i] = p_.mass[i] * g_vec_;
   p_.t[i] = Vec3::Zero();
   clear_damping(i);
   // The release injects ½m·U0² + m·g·z (the energy budget's reference).
-  if (energy_on_) energy_.injected += p_.mass[i] * (0.5 * p_.v[i].squaredNorm() + gravity * x.z());
+  if (energy_on_) energy_.injected += p_.mass[i] * (0.5 * p_.v[i].squaredNorm() + g_ * x.z());
   p_.quiet_time[i] = 0.0;
   if (cfg_.run.analytic_flight) {
     start_flight(i);
@@ -233,14 +233,14 @@ void Deposition::schedule_flight(std::uint32_t i) {
       if (x.z() >= p_.x[k].z() + h) z_hit = std::max(z_hit, p_.x[k].z() + h);
       else if (x.z() > p_.x[k].z() - h) z_hit = x.z();  // within reach now
     });
-    tau = time_to_height(x.z(), v.z(), z_hit);
+    tau = time_to_height(x.z(), v.z(), z_hit, g_);
   } else {
-    const double tau_top = time_to_height(x.z(), v.z(), packing_top(i) + ri + skin_);
+    const double tau_top = time_to_height(x.z(), v.z(), packing_top(i) + ri + skin_, g_);
     const double free = gap_to_obstacles(i, x) - skin_;
     double tau_gap = 0.0;
     if (free > 0.0) {
       const double u = v.norm();
-      tau_gap = 2.0 * free / (u + std::sqrt(u * u + 2.0 * gravity * free));  // u τ + ½ g τ² = free
+      tau_gap = 2.0 * free / (u + std::sqrt(u * u + 2.0 * g_ * free));  // u τ + ½ g τ² = free
     }
     tau = std::max(tau_top, tau_gap);
   }
@@ -316,7 +316,7 @@ Vec3 Deposition::flight_position(std::uint32_t i, double t) const {
     return wrap(f.body.member_position(member_slot(f.members, i), t));
   }
   const double tau = t - p_.flight_t0[i];
-  Vec3 x = p_.flight_x0[i] + p_.flight_v0[i] * tau + 0.5 * tau * tau * g_vec;
+  Vec3 x = p_.flight_x0[i] + p_.flight_v0[i] * tau + 0.5 * tau * tau * g_vec_;
   x.x() -= L_ * std::floor(x.x() / L_);
   x.y() -= L_ * std::floor(x.y() / L_);
   return x;
@@ -327,7 +327,7 @@ Vec3 Deposition::flight_velocity(std::uint32_t i, double t) const {
     const RigidFlight& f = rigid_.at(static_cast<std::uint32_t>(rigid_of_[i]));
     return f.body.member_velocity(member_slot(f.members, i), t);
   }
-  return p_.flight_v0[i] + (t - p_.flight_t0[i]) * g_vec;
+  return p_.flight_v0[i] + (t - p_.flight_t0[i]) * g_vec_;
 }
 
 Vec3 Deposition::flight_spin(std::uint32_t i, double t) const {
@@ -338,7 +338,7 @@ Vec3 Deposition::flight_spin(std::uint32_t i, double t) const {
 void Deposition::land(std::uint32_t i) {
   p_.x[i] = flight_position(i, time_);
   p_.v[i] = flight_velocity(i, time_);
-  p_.f[i] = p_.mass[i] * g_vec;  // nothing touches it yet
+  p_.f[i] = p_.mass[i] * g_vec_;  // nothing touches it yet
   p_.t[i] = Vec3::Zero();
   clear_damping(i);
   stats_.flight_steps_skipped += (time_ - p_.flight_t0[i]) / dt_;
@@ -445,7 +445,7 @@ void Deposition::try_rigid_flights() {
     const std::uint32_t key = members.front();
     if (energy_on_) energy_.sleep += fit.kinetic_energy - fit.rigid_kinetic_energy;  // the relative motion
     const Vec3 x_c = wrap(fit.x_c);
-    RigidFlight f{members, core::RigidBody(fit, x_c, time_, g_vec)};
+    RigidFlight f{members, core::RigidBody(fit, x_c, time_, g_vec_)};
     for (std::uint32_t i : members) {
       grid_.remove(i);
       p_.state[i] = State::flying;
@@ -472,7 +472,7 @@ void Deposition::schedule_rigid_flight(std::uint32_t key) {
   const core::RigidBody& b = f.body;
   const Vec3 x_c = wrap(b.centre(time_)), v_c = b.centre_velocity(time_);
   const double R = b.bounding_radius();
-  const double tau_top = time_to_height(x_c.z(), v_c.z(), packing_top(-1) + R + skin_);
+  const double tau_top = time_to_height(x_c.z(), v_c.z(), packing_top(-1) + R + skin_, g_);
   double tau_gap = inf;
   f.gap = inf;
   for (std::size_t k = 0; k < f.members.size(); ++k) {
@@ -486,7 +486,7 @@ void Deposition::schedule_rigid_flight(std::uint32_t key) {
       continue;
     }
     const double u = v_c.norm() + b.max_orbital_speed(k);
-    tau_gap = std::min(tau_gap, 2.0 * free / (u + std::sqrt(u * u + 2.0 * gravity * free)));
+    tau_gap = std::min(tau_gap, 2.0 * free / (u + std::sqrt(u * u + 2.0 * g_ * free)));
   }
   f.static_wake = time_ + std::max(tau_top, tau_gap);
   schedule_rigid_against_flights(f);
@@ -683,7 +683,7 @@ void Deposition::wake(std::uint32_t i, WakeCause why) {
   woken_[i] = 1;
   p_.state[i] = State::active;
   p_.quiet_time[i] = 0.0;
-  p_.f[i] = p_.mass[i] * g_vec;  // recomputed at the next force evaluation; v = 0 so the half kick is harmless
+  p_.f[i] = p_.mass[i] * g_vec_;  // recomputed at the next force evaluation; v = 0 so the half kick is harmless
   p_.t[i] = Vec3::Zero();
   clear_damping(i);
   active_.push_back(i);
@@ -695,7 +695,7 @@ void Deposition::compute_forces() {
   const double half_dt = 0.5 * dt_;
   for (std::uint32_t i : active_) {
     kick_ahead_[i] = p_.f[i] * (half_dt * p_.inv_mass[i]);  // the last forces (a sleeping j does not move: zero below)
-    p_.f[i] = p_.mass[i] * g_vec;
+    p_.f[i] = p_.mass[i] * g_vec_;
     p_.t[i] = Vec3::Zero();
     contact_count_[i] = 0;
     clear_damping(i);
@@ -974,7 +974,7 @@ EnergyBudget Deposition::energy() const {
     const Vec3 v = flying ? flight_velocity(i, time_) : p_.v[i];
     s.kinetic_translational += 0.5 * p_.mass[i] * v.squaredNorm();
     s.kinetic_rotational += 0.5 / p_.inv_inertia[i] * (flying ? flight_spin(i, time_) : p_.w[i]).squaredNorm();
-    s.potential += p_.mass[i] * gravity * x.z();
+    s.potential += p_.mass[i] * g_ * x.z();
   }
   auto add = [&](const contact::ContactEnergy& e) {
     s.stored_normal += e.normal;
@@ -1012,7 +1012,7 @@ void Deposition::perturb(double amplitude, std::uint64_t seed) {
     x.z() = std::max(x.z(), 0.0);
     p_.state[i] = State::active;
     p_.quiet_time[i] = 0.0;
-    p_.f[i] = p_.mass[i] * g_vec;
+    p_.f[i] = p_.mass[i] * g_vec_;
     p_.t[i] = Vec3::Zero();
     clear_damping(i);
   }

@@ -188,6 +188,8 @@ class Deposition {
   contact::PairConstants pp_, pw_;  // particle–particle, particle–floor
   contact::TimeScales ts_;
   double dt_ = 0.0, L_ = 0.0, cutoff_ = 0.0, skin_ = 0.0, range_ = 0.0;
+  double g_ = 0.0;                           // deposition.gravity [m/s²], along -z
+  Vec3 g_vec_ = Vec3::Zero();
   double sleep_v_ = 0.0, sleep_time_ = 0.0, wake_force_ = 0.0;
 
   core::ParticleStore p_;

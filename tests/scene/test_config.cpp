@@ -91,6 +91,9 @@ TEST_CASE("bad keys and values give one error naming the key and the range", "[c
   apply_override(c, "run.sleep_periods=0");
   CHECK(error_of([&] { resolve(c); }) == "run.sleep_periods: must be in (0, 100], got 0");
   c = SceneConfig{};
+  apply_override(c, "deposition.gravity=0");
+  CHECK(error_of([&] { resolve(c); }) == "deposition.gravity: must be > 0 m/s^2, got 0");
+  c = SceneConfig{};
   CHECK(error_of([&] { apply_override(c, "novalue"); }).rfind("set: expects key=value", 0) == 0);
   const auto bad = write("adem_scene_bad.toml", "[deposition]\ncount = 10\nspeed = 3\n");
   c = SceneConfig{};
@@ -136,4 +139,26 @@ TEST_CASE("a stored scene identity reads back with later keys at the values it r
   mistyped["run"]["sleep"] = "yes";
   CHECK(scene_identity_read_back(mistyped.dump()).empty());
   CHECK(scene_identity_read_back("not json").empty());
+}
+
+TEST_CASE("the paper's gravity check: the velocity increment of the fall and the release height that keeps it", "[config]") {
+  // ΔU = sqrt(1 + 2gH/U0²) - 1 (paper Sec. 2.2). Case a: H = 4 L = 80 µm at 0.5 m/s, ΔU = 3.13e-3; r_p = 50 µm at
+  // 0.5 m/s: H = 4 mm, ΔU = sqrt(1 + 0.31392) - 1 = 0.14626 (above the paper's 4 %).
+  SceneConfig a;
+  resolve(a);
+  CHECK(gravity_velocity_increment(a.deposition) == Approx(std::sqrt(1.0 + 2.0 * 9.81 * 80e-6 / 0.25) - 1.0).epsilon(1e-12));
+  CHECK(gravity_velocity_increment(a.deposition) < paper_velocity_increment_max);
+  SceneConfig big;
+  apply_override(big, "particle.radius=5e-5");
+  resolve(big);
+  CHECK(big.deposition.release_height == Approx(4e-3));
+  CHECK(gravity_velocity_increment(big.deposition) == Approx(0.14626).epsilon(1e-4));
+  // The inverse: H(ΔU = 4 %) = U0² (1.04² - 1) / (2g) = 0.25 · 0.0816 / 19.62 = 1.0398e-3 m, and back.
+  const double h = release_height_for_increment(0.5, 9.81, 0.04);
+  CHECK(h == Approx(0.25 * 0.0816 / 19.62).epsilon(1e-12));
+  big.deposition.release_height = h;
+  CHECK(gravity_velocity_increment(big.deposition) == Approx(0.04).epsilon(1e-12));
+  // Under the scene's own gravity: a tenth of g, a tenth of the 2gH/U0² term.
+  big.deposition.gravity = 0.981;
+  CHECK(gravity_velocity_increment(big.deposition) == Approx(std::sqrt(1.0 + 0.1 * (1.04 * 1.04 - 1.0)) - 1.0).epsilon(1e-12));
 }

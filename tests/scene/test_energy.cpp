@@ -123,3 +123,22 @@ TEST_CASE("energy budget: rigid flights of bound clusters (the Ad = 0.004 corner
   CHECK(std::abs(b.relative_residual()) < 1e-3);
   CHECK(b.counters.sleep > 0.0);
 }
+
+TEST_CASE("energy budget: another gravity (deposition.gravity) is used by the flights, the forces and the budget", "[energy]") {
+  // One rebounding release (5 m/s) and a 20-particle sticking deposition at g = 2 m/s²: the release and rebound
+  // flights are analytic parabolas under g, the integrated steps feel m·g, the budget books m·g·z. Had any of them
+  // kept 9.81 m/s², the hand-over from flight to integration would change the energy by m·Δg·z and the budget
+  // would not close (m·(9.81 - 2)·z is 1.2 % of ½mU0² at z = 80 µm for the 0.5 m/s releases).
+  const EnergyBudget one = run_budget(
+      {"deposition.count=1", "deposition.velocity=5", "deposition.gravity=2", "run.time_step_fraction=0.02"});
+  INFO("one rebounding particle: residual " << one.relative_residual());
+  CHECK(one.counters.jkr_hysteresis > 0.0);  // it rebounded and landed again
+  CHECK(std::abs(one.relative_residual()) < 1e-3);
+  const EnergyBudget many =
+      run_budget({"deposition.count=20", "run.seed=3", "deposition.gravity=2", "run.time_step_fraction=0.02"});
+  const EnergyBudget earth = run_budget({"deposition.count=20", "run.seed=3", "run.time_step_fraction=0.02"});
+  INFO("20 particles: residual " << many.relative_residual() << " at g = 2, " << earth.relative_residual() << " at 9.81");
+  CHECK(std::abs(many.relative_residual()) < 4e-4);
+  // The injected energy is ½mU0² + m·g·z per release: less potential energy at the lower g.
+  CHECK(many.counters.injected < earth.counters.injected);
+}
