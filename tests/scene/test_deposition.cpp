@@ -188,3 +188,50 @@ TEST_CASE("run.sleep_periods sets the automatic quiet time in slowest ringing pe
   CHECK_FALSE(same_state(a, c));
   CHECK(c.stats().particle_steps < a.stats().particle_steps);  // shorter quiet time, fewer steps before sleeping
 }
+
+TEST_CASE("similar scenes give the same packing in units of r_p: Ad, omega/(E R), the weight number and dU kept", "[deposition][similarity]") {
+  // Case e's Ad = 0.96 at two sizes (docs/deposition.md, "Gravity and the 50 um packings"): r_p = 10 um at
+  // U0 = 1.118 m/s, E = 1e8 Pa, g = 9.81 m/s², against r_p x 5 with U0 / sqrt(5) (Ad = omega/(2 rho U0² R) kept), E / 5
+  // (omega/(E R) kept) and g / 25 (the weight over the rolling yield, rho g r_p² / (omega theta_crit), and
+  // g H / U0² kept). Every other scale of the engine is relative (L, H, the skin in r_p, dt in contact periods, the
+  // sleep energy in yield energies, the quiet time in ringing periods), so the two runs are one dimensionless
+  // motion: positions / r_p agree up to rounding, amplified by the contacts. A constant typed in SI anywhere in
+  // the engine (a length, a speed, an acceleration) would break it. Many impacts rebound here (the rebound
+  // flights, the snap-off, the rolling and sliding limits all take part).
+  SceneConfig small = small_scene(12, 2), big = small_scene(12, 2);
+  small.particle.radius = 1e-5;
+  small.deposition.velocity = std::sqrt(1.25);
+  big.particle.radius = 5e-5;
+  big.deposition.velocity = 0.5;
+  big.material.youngs_modulus = 2e7;
+  big.deposition.gravity = 9.81 / 25.0;
+  for (auto* c : {&small, &big}) {
+    c->material.work_of_adhesion = 0.03;
+    c->deposition.box_length = 0.0;  // 20 r_p
+    c->deposition.release_height = 0.0;  // 4 L
+    c->run.max_time = 0.0;
+    resolve(*c);
+  }
+  Deposition a(small), b(big);
+  REQUIRE(a.run());
+  REQUIRE(b.run());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.particles().size(); ++i)
+    worst = std::max(worst, (a.particles().x[i] / 1e-5 - b.particles().x[i] / 5e-5).norm());
+  INFO("largest difference of x / r_p " << worst << "; steps " << a.stats().steps << " and " << b.stats().steps);
+  // Measured 2.6e-6 r_p at 12 particles, the same steps; rounding alone gives 4e-15 r_p with up to 3 particles
+  // (one contact at a time), 2.8e-8 with 6: the contacts amplify it. A broken similarity moves particles by r_p.
+  CHECK(worst < 1e-4);
+  CHECK(a.stats().steps == b.stats().steps);
+  // Against the same big scene at g = 9.81 m/s² (only the weight number and dU differ): another packing.
+  big.deposition.gravity = 9.81;
+  big.run.max_time = 0.0;
+  resolve(big);
+  Deposition c(big);
+  REQUIRE(c.run());
+  double apart = 0.0;
+  for (std::size_t i = 0; i < a.particles().size(); ++i)
+    apart = std::max(apart, (a.particles().x[i] / 1e-5 - c.particles().x[i] / 5e-5).norm());
+  INFO("at 9.81 m/s²: " << apart);
+  CHECK(apart > 1e-3);
+}
