@@ -199,6 +199,9 @@ const std::vector<Case>& cases() {
       {"equal-ad", "Ad = 4.8 from three (r_p, U0, w): equal phi within the seed spread", false, equal_ad},
       {"equal-ad-elastic", "Ad = 4.8 and w/(E R) = 6e-5 from three (r_p, U0, w, E): equal phi within the seed spread",
        false, equal_ad_elastic},
+      {"equal-ad-similar",
+       "Ad = 0.96 at r_p 10 and 50 um with w/(E R), the weight number and gH/U0^2 equal: equal phi within the seed spread",
+       false, equal_ad_similar},
       {"paper-tables", "Table 1 (L-sensitivity) and Table 3 (cases a-g) against the paper", false, paper_tables},
       {"statistics", "force-tail fits recover theta, beta of a synthetic f^theta e^(-beta f)", true, statistics},
   };

@@ -9,6 +9,7 @@
 #include "validation/packing_cases.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <future>
 #include <string>
 
@@ -27,12 +28,19 @@ struct Run {
   double box_length = 0.0;  // 0 = 20 r_p
   std::int64_t seed = 1;
   double youngs_modulus = 0.0;  // 0 = the default material's
+  double gravity = 0.0;         // 0 = the scene's default, 9.81 m/s²
 };
 
 struct Result {
   double phi = 0.0, z = 0.0, ad = 0.0;
   bool converged = false;
 };
+
+std::string format_ad(double ad) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", ad);
+  return b;
+}
 
 // Ad = ω / (2 ρ_p U0² R), R = r_p / 2  →  U0 = sqrt(ω / (2 ρ_p R Ad)).
 double velocity_for(double ad, double radius, double omega, double density) {
@@ -48,6 +56,7 @@ Result deposit(const Run& r) {
   cfg.deposition.box_length = r.box_length;
   cfg.run.seed = r.seed;
   if (r.youngs_modulus > 0.0) cfg.material.youngs_modulus = r.youngs_modulus;
+  if (r.gravity > 0.0) cfg.deposition.gravity = r.gravity;
   scene::resolve(cfg);
   scene::Deposition dep(cfg);
   Result out;
@@ -110,22 +119,23 @@ std::vector<Check> regimes(bool quick) {
 
 namespace {
 
-// One way of reaching Ad = 4.8: a particle radius, a work of adhesion, a Young's modulus (0 = the default).
+// One way of reaching an Ad: a particle radius, a work of adhesion, a Young's modulus and a gravity (0 = the
+// defaults).
 struct Combo {
   double r, omega, E;
   const char* name;
+  double g = 0.0;
 };
 
 // φ of each combination (mean of seeds 1 and 2) must agree with the grand mean within 3 × the seed spread of a
 // 2-seed mean (pooled over the combinations), and at least 0.005.
-std::vector<Check> collapse_at_ad(bool quick, const std::vector<Combo>& combos) {
+std::vector<Check> collapse_at_ad(bool quick, double ad, const std::vector<Combo>& combos) {
   const std::int64_t n = quick ? 300 : 1000;
-  const double ad = 4.8;
   const std::int64_t seeds[] = {1, 2};
   std::vector<Run> runs;
   for (const auto& k : combos)
     for (auto s : seeds)
-      runs.push_back({"", k.r, velocity_for(ad, k.r, k.omega, density), k.omega, n, 0.0, s, k.E});
+      runs.push_back({"", k.r, velocity_for(ad, k.r, k.omega, density), k.omega, n, 0.0, s, k.E, k.g});
   const auto res = deposit_all(runs);
   // Per combination: mean of the seeds; the seed spread: pooled standard deviation of the seeds about their mean.
   std::vector<double> mean;
@@ -145,7 +155,7 @@ std::vector<Check> collapse_at_ad(bool quick, const std::vector<Combo>& combos) 
   const double band = 3.0 * sd / std::sqrt(2.0);
   std::vector<Check> c;
   for (std::size_t k = 0; k < mean.size(); ++k)
-    c.push_back(absolute(std::string("Ad 4.8, ") + combos[k].name + ": phi (mean of 2 seeds)", grand, mean[k],
+    c.push_back(absolute("Ad " + format_ad(ad) + ", " + combos[k].name + ": phi (mean of 2 seeds)", grand, mean[k],
                          std::max(band, 0.005), "3 x the seed spread of a 2-seed mean (pooled sd " +
                              std::to_string(sd).substr(0, 6) + "), at least 0.005"));
   for (std::size_t k = 0; k < runs.size(); ++k)
@@ -159,7 +169,7 @@ std::vector<Check> collapse_at_ad(bool quick, const std::vector<Combo>& combos) 
 // The same Ad = 4.8 from three (r_p, U0, ω) at the default E: φ must agree within the seed-to-seed spread
 // (paper §3.1: φ is a function of Ad alone in the adhesion regime). Measured: it does not (docs/validation.md).
 std::vector<Check> equal_ad(bool quick) {
-  return collapse_at_ad(quick, {{10e-6, 0.03, 0.0, "r_p 10 um, w 30 mJ/m2"},
+  return collapse_at_ad(quick, 4.8, {{10e-6, 0.03, 0.0, "r_p 10 um, w 30 mJ/m2"},
                                 {1e-6, 0.03, 0.0, "r_p 1 um, w 30 mJ/m2"},
                                 {5e-6, 0.015, 0.0, "r_p 5 um, w 15 mJ/m2"}});
 }
@@ -169,9 +179,18 @@ std::vector<Check> equal_ad(bool quick) {
 // groups fixed, φ must agree within the seed spread; (1 µm, 30 mJ/m²) needs E = 1e9 Pa to match the 10 µm and
 // 5 µm combinations at 1e8 Pa (ω/(E R) = 6e-5 for all three).
 std::vector<Check> equal_ad_elastic(bool quick) {
-  return collapse_at_ad(quick, {{10e-6, 0.03, 1e8, "r_p 10 um, w 30 mJ/m2, E 1e8 Pa"},
+  return collapse_at_ad(quick, 4.8, {{10e-6, 0.03, 1e8, "r_p 10 um, w 30 mJ/m2, E 1e8 Pa"},
                                 {1e-6, 0.03, 1e9, "r_p 1 um, w 30 mJ/m2, E 1e9 Pa"},
                                 {5e-6, 0.015, 1e8, "r_p 5 um, w 15 mJ/m2, E 1e8 Pa"}});
+}
+
+// Ad = 0.96 (Table 3 e) at r_p = 10 and 50 µm with every dimensionless group of the scene equal: Ad, ω/(E R) (E/5
+// at 50 µm), the weight number B = (8/9) ρ g r_p²/(ω θ_crit), the weight torque over the rolling yield, and the
+// fall's g H / U0² (both by g/25). At the default E and g the 50 µm packing is 0.03 denser (docs/deposition.md,
+// "Gravity and the 50 µm packings"); fully similar, the two must agree within the seed spread.
+std::vector<Check> equal_ad_similar(bool quick) {
+  return collapse_at_ad(quick, 0.96, {{10e-6, 0.03, 1e8, "r_p 10 um, E 1e8 Pa, g 9.81 m/s2"},
+                                      {50e-6, 0.03, 2e7, "r_p 50 um, E 2e7 Pa, g 0.3924 m/s2", 9.81 / 25.0}});
 }
 
 // Table 1 (the box is large enough: φ at L = 40 r_p equals φ at 20 r_p) and Table 3 (φ, Z of cases a–g

@@ -9,6 +9,7 @@ namespace adem::validation {
 std::vector<Check> regimes(bool quick);
 std::vector<Check> equal_ad(bool quick);
 std::vector<Check> equal_ad_elastic(bool quick);
+std::vector<Check> equal_ad_similar(bool quick);
 std::vector<Check> paper_tables(bool quick);
 
 }  // namespace adem::validation
