@@ -1,5 +1,6 @@
 #include "deposit_summary.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "analysis/packing.hpp"
@@ -66,6 +67,9 @@ nlohmann::json deposit_summary(const scene::Deposition& dep, double wall_time_s,
                             (2.0 * cfg.particle.density * cfg.deposition.velocity * cfg.deposition.velocity * R);
   // The paper's ΔU (Sec. 2.2) over the release height H: below 4 % the impact speed is U0 and Ad is the impact's.
   s["gravity_velocity_increment"] = scene::gravity_velocity_increment(cfg.deposition);
+  // The other two groups that, with Ad, fix the packing (docs/deposition.md, "Gravity and the 50 µm packings").
+  s["elastic_group"] = scene::elastic_group(cfg);
+  if (const double b = scene::weight_number(cfg); std::isfinite(b)) s["weight_number"] = b;
   s["simulated_time_s"] = dep.time();
   s["time_step_s"] = dep.time_step();
   s["wall_time_s"] = wall_time_s;

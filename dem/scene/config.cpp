@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include <variant>
 
 #include "dem/common/check.hpp"
+#include "dem/contact/pair.hpp"
 #include "dem/contact/scaling.hpp"
 
 namespace adem::scene {
@@ -249,6 +251,18 @@ double gravity_velocity_increment(const DepositionParams& d) {
 
 double release_height_for_increment(double velocity, double gravity, double increment) {
   return velocity * velocity * ((1.0 + increment) * (1.0 + increment) - 1.0) / (2.0 * gravity);
+}
+
+double elastic_group(const SceneConfig& cfg) {
+  const contact::PairConstants pc = contact::make_pair(cfg.material, cfg.particle, cfg.particle);
+  return cfg.material.work_of_adhesion / (cfg.material.youngs_modulus * pc.R);
+}
+
+double weight_number(const SceneConfig& cfg) {
+  const contact::PairConstants pc = contact::make_pair(cfg.material, cfg.particle, cfg.particle);
+  const double yield = 4.0 * pc.F_C * pc.xi_crit;  // k_r ξ_crit at a = a0
+  const double torque = cfg.particle.mass() * cfg.deposition.gravity * cfg.particle.radius;
+  return yield > 0.0 ? torque / yield : std::numeric_limits<double>::infinity();
 }
 
 std::string scene_identity(const SceneConfig& cfg) {

@@ -90,6 +90,13 @@ inline constexpr double paper_velocity_increment_max = 0.04;
 // The largest release height that keeps ΔU below `increment` at the release speed U0 and gravity g:
 // H = U0² ((1 + ΔU)² - 1) / (2 g).
 double release_height_for_increment(double velocity, double gravity, double increment);
+// The scene's two other groups (docs/deposition.md, "Gravity and the 50 µm packings"; with Ad, ΔU and the
+// dimensionless material constants they fix the packing in units of r_p):
+// ω/(E R), the elastic group of the JKR capture (R = r_p/2 of a particle pair, E the Young's modulus);
+double elastic_group(const SceneConfig& cfg);
+// the weight number B = m g r_p / (4 F_C ξ_crit): the torque of a particle's weight at a lever r_p over the rolling
+// yield k_r ξ_crit of a pair contact at a = a0 (k_r = 4 F_C), = (8/9) ρ g r_p² / (ω θ_crit); +inf without adhesion.
+double weight_number(const SceneConfig& cfg);
 // Every key with its one-line description (for --help and the docs).
 std::vector<std::pair<std::string, std::string>> key_descriptions();
 

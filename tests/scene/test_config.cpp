@@ -162,3 +162,33 @@ TEST_CASE("the paper's gravity check: the velocity increment of the fall and the
   big.deposition.gravity = 0.981;
   CHECK(gravity_velocity_increment(big.deposition) == Approx(std::sqrt(1.0 + 0.1 * (1.04 * 1.04 - 1.0)) - 1.0).epsilon(1e-12));
 }
+
+TEST_CASE("the scene's other groups: omega/(E R) and the weight number", "[config]") {
+  // Table 3 e at 50 um and its 10 um counterpart (docs/deposition.md): omega/(E R) = 0.03 / (1e8 * 25e-6) = 1.2e-5
+  // and 0.03 / (1e8 * 5e-6) = 6e-5; B = (8/9) rho g r_p^2 / (omega theta_crit) = (8/9) 2500 9.81 (50e-6)^2 / (0.03 0.01)
+  // = 0.18167 and 25 times less at 10 um.
+  SceneConfig big, small;
+  apply_override(big, "particle.radius=5e-5");
+  apply_override(small, "particle.radius=1e-5");
+  resolve(big);
+  resolve(small);
+  CHECK(elastic_group(big) == Approx(1.2e-5).epsilon(1e-12));
+  CHECK(elastic_group(small) == Approx(6e-5).epsilon(1e-12));
+  const double b = 8.0 / 9.0 * 2500.0 * 9.81 * 50e-6 * 50e-6 / (0.03 * 0.01);
+  CHECK(weight_number(big) == Approx(b).epsilon(1e-12));
+  CHECK(weight_number(small) == Approx(b / 25.0).epsilon(1e-12));
+  // The similar 50 um scene of the similarity test (E / 5, g / 25) has the 10 um groups.
+  apply_override(big, "material.youngs_modulus=2e7");
+  apply_override(big, "deposition.gravity=0.3924");
+  resolve(big);
+  CHECK(elastic_group(big) == Approx(elastic_group(small)).epsilon(1e-12));
+  CHECK(weight_number(big) == Approx(weight_number(small)).epsilon(1e-12));
+  // A fixed rolling length replaces theta_crit R; no adhesion, no rolling yield: B is infinite.
+  apply_override(small, "material.critical_rolling_length=1e-7");
+  resolve(small);
+  CHECK(weight_number(small) == Approx(b / 25.0 * (0.01 * 5e-6) / 1e-7).epsilon(1e-12));
+  SceneConfig hertz;
+  apply_override(hertz, "material.work_of_adhesion=0");
+  resolve(hertz);
+  CHECK(std::isinf(weight_number(hertz)));
+}
