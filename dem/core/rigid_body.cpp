@@ -45,9 +45,33 @@ RigidBody::RigidBody(const RigidFit& fit, const Vec3& x_c0, double t0, const Vec
     : mass_(fit.mass), t0_(t0), x0_(x_c0), v0_(fit.v_c), g_(gravity), L_(fit.L), inertia0_(fit.inertia),
       inertia0_inv_(fit.inertia.inverse()), offsets_(fit.offsets), t_q_(t0) {
   for (std::size_t k = 0; k < offsets_.size(); ++k) bound_ = std::max(bound_, offsets_[k].norm() + fit.radii[k]);
-  const Eigen::SelfAdjointEigenSolver<Mat3> principal(inertia0_, Eigen::EigenvaluesOnly);
-  max_spin_ = std::sqrt(fit.omega.dot(L_) / principal.eigenvalues().minCoeff());  // sqrt(2E / I_min)
+  const Eigen::SelfAdjointEigenSolver<Mat3> principal(inertia0_);
+  const Vec3 lam = principal.eigenvalues();  // ascending
+  max_spin_ = std::sqrt(fit.omega.dot(L_) / lam.minCoeff());  // sqrt(2E / I_min)
   member_mass_ = fit.masses;
+  // A symmetric top (two equal principal moments: a dimer or a straight chain of equal spheres, I3 < I⊥; an
+  // equilateral triangle, I3 > I⊥) turns in closed form: its axis n precesses about L at |L|/I⊥ while the body
+  // turns about n at (1/I3 - 1/I⊥)(L·n), so that Ω = L/I⊥ + (1/I3 - 1/I⊥)(L·n) n at every t (the torque-free
+  // Euler equations; e.g. Landau & Lifshitz, Mechanics §33). Equal means within 1e-10 of the largest moment: the
+  // rounding of the fit, an orientation error of at most 1e-10 rad per radian turned (the RK4 below: 1e-9).
+  const double tol = 1e-10 * lam(2);
+  int axis = -1;
+  double I_perp = 0.0;
+  if (lam(2) - lam(1) <= tol) {
+    axis = 0;
+    I_perp = 0.5 * (lam(1) + lam(2));
+  } else if (lam(1) - lam(0) <= tol) {
+    axis = 2;
+    I_perp = 0.5 * (lam(0) + lam(1));
+  }
+  if (axis >= 0) {
+    symmetric_ = true;
+    axis0_ = principal.eigenvectors().col(axis).normalized();
+    const double L = L_.norm();
+    L_hat_ = L > 0.0 ? Vec3(L_ / L) : Vec3::UnitZ();
+    precession_rate_ = L / I_perp;
+    spin_rate_ = (1.0 / lam(axis) - 1.0 / I_perp) * L_.dot(axis0_);
+  }
 }
 
 double RigidBody::max_orbital_speed(std::size_t k) const {
@@ -100,6 +124,13 @@ void RigidBody::advance(double t) const {
 }
 
 Eigen::Quaterniond RigidBody::orientation(double t) const {
+  if (symmetric_) {
+    // R(τ) = Rot(L̂, |L|/I⊥ τ) · Rot(n0, ψ' τ): the second turns the body about its axis, the first carries the
+    // axis around L (it keeps L·n, so ψ' stays constant).
+    const double tau = t - t0_;
+    return Eigen::Quaterniond(Eigen::AngleAxisd(precession_rate_ * tau, L_hat_)) *
+           Eigen::Quaterniond(Eigen::AngleAxisd(spin_rate_ * tau, axis0_));
+  }
   advance(t);
   return q_;
 }

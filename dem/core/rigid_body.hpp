@@ -6,8 +6,10 @@
 // The orientation R(t) (body frame = space frame at t0) then follows the torque-free Euler motion
 //   Ω(t) = R I0⁻¹ Rᵀ L,   dq/dt = ½ (0, Ω) ⊗ q,
 // with I0 the inertia tensor about the centre of mass at t0: Σ m (|b|² 1 − b bᵀ) + (2/5) m r² 1 over the members'
-// offsets b. It is integrated with RK4 on the unit quaternion in steps of at most 0.02 rad (renormalised each
-// step), which keeps the orientation error below 1e-9 rad per radian turned (tests/core/test_rigid_body.cpp).
+// offsets b. A symmetric top (a dimer, a straight chain, an equilateral triangle) turns in closed form (regular
+// precession); any other body is integrated with RK4 on the unit quaternion in steps of at most 0.02 rad
+// (renormalised each step), which keeps the orientation error below 1e-9 rad per radian turned
+// (tests/core/test_rigid_body.cpp).
 // Member k is at x_c + R b_k with velocity v_c + Ω × R b_k and spin Ω: the contacts between members are then at
 // rest (no slip, rolling or twisting between them) and their springs are carried along by R.
 #include <cstddef>
@@ -62,8 +64,11 @@ class RigidBody {
   Vec3 centre(double t) const;           // x_c(t) (not wrapped into the box)
   Vec3 centre_velocity(double t) const;  // v_c(t)
 
-  // The orientation at t (t ≥ the last t asked for: the integration advances a cached state, so a body can be
-  // asked repeatedly at the current time without redoing the whole flight).
+  // Two equal principal moments (within 1e-10): the orientation is in closed form.
+  bool symmetric_top() const { return symmetric_; }
+  // The orientation at t: in closed form for a symmetric top (any t), otherwise by RK4 (t ≥ the last t asked for:
+  // the integration advances a cached state, so a body can be asked repeatedly at the current time without
+  // redoing the whole flight).
   Eigen::Quaterniond orientation(double t) const;
   // Ω and dΩ/dt = −I⁻¹ (Ω × I Ω) at t, with I = R I0 Rᵀ.
   Vec3 omega(double t) const;
@@ -84,7 +89,12 @@ class RigidBody {
   Vec3 x0_ = Vec3::Zero(), v0_ = Vec3::Zero(), g_ = Vec3::Zero(), L_ = Vec3::Zero();
   Mat3 inertia0_ = Mat3::Zero(), inertia0_inv_ = Mat3::Zero();
   std::vector<Vec3> offsets_;
-  // The integration's cache (the orientation is a function of t; caching it does not change the body's state).
+  // A symmetric top turns in closed form (orientation()): the axis at t0, the unit L, the two rates [rad/s].
+  bool symmetric_ = false;
+  Vec3 axis0_ = Vec3::UnitZ(), L_hat_ = Vec3::UnitZ();
+  double precession_rate_ = 0.0, spin_rate_ = 0.0;
+  // The integration's cache for other bodies (the orientation is a function of t; caching it does not change the
+  // body's state).
   mutable Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
   mutable double t_q_ = 0.0;
 };

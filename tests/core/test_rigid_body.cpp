@@ -102,6 +102,43 @@ TEST_CASE("rigid flight: a tumbling asymmetric body keeps its energy and converg
     CHECK((one.member_position(k, T) - one.centre(T)).norm() == Approx(fit.offsets[k].norm()).epsilon(1e-12));
 }
 
+TEST_CASE("rigid flight: a tumbling dimer turns in closed form and obeys the Euler equations over a million radians", "[rigid]") {
+  // Dimer along x with Ω off its principal axes: the axis precesses about L. The closed form must satisfy
+  // dq/dt = ½ (0, Ω(q)) ⊗ q with Ω(q) = R I0⁻¹ Rᵀ L at any time, checked by central differences of 1 mrad up to
+  // 1e6 rad (what a knocked-off dimer turns through in a microgravity flight; the RK4 of other bodies would need
+  // 5e7 steps for it).
+  const std::vector<Vec3> x{{-r, 0, 0}, {r, 0, 0}};
+  const Vec3 om(3e4, 0.0, 4e4);
+  State s = rigid_state(x, Vec3::Zero(), om);
+  const auto fit = fit_rigid_motion(s.x, s.v, s.w, s.mass, s.radius);
+  const RigidBody body(fit, Vec3::Zero(), 0.0, g);
+  REQUIRE(body.symmetric_top());
+  const double W = om.norm(), h = 1e-3 / W;
+  double worst = 0.0;
+  for (double turned : {0.0, 1.0, 137.0, 1e4, 1e6}) {
+    const double t = turned / W + h;
+    const Eigen::Quaterniond q = body.orientation(t), qp = body.orientation(t + h), qm = body.orientation(t - h);
+    // q(t ± h) may come out as -q: take the representatives next to q.
+    Eigen::Quaterniond p = qp, m = qm;
+    if (p.dot(q) < 0) p.coeffs() *= -1.0;
+    if (m.dot(q) < 0) m.coeffs() *= -1.0;
+    Eigen::Quaterniond dq;
+    dq.coeffs() = (p.coeffs() - m.coeffs()) / (2.0 * h);
+    const Eigen::Quaterniond w2 = dq * q.conjugate();  // ½ (0, Ω)
+    const Vec3 omega_num = 2.0 * w2.vec();
+    worst = std::max(worst, (omega_num - body.omega(t)).norm() / W);
+    // L is carried: I(t) Ω(t) = L, and the energy ½ Ω·L is kept.
+    CHECK(0.5 * body.omega(t).dot(fit.L) == Approx(0.5 * fit.omega.dot(fit.L)).epsilon(1e-9));
+  }
+  INFO("largest |Ω from dq/dt - Ω(q)| / |Ω| = " << worst);
+  CHECK(worst < 1e-6);  // the central difference's own error is ~(1e-3)²/6
+  CHECK((body.omega(0.0) - om).norm() < 1e-12 * W);
+  // The asymmetric body of the test above is not taken for a top.
+  const std::vector<Vec3> y{{0, 0, 0}, {2 * r, 0, 0}, {0.6 * r, 1.9 * r, 0.4 * r}};
+  State a = rigid_state(y, Vec3::Zero(), om);
+  CHECK_FALSE(RigidBody(fit_rigid_motion(a.x, a.v, a.w, a.mass, a.radius), Vec3::Zero(), 0.0, g).symmetric_top());
+}
+
 TEST_CASE("rigid flight: the centre of mass is on the parabola", "[rigid]") {
   const std::vector<Vec3> x{{-r, 0, 0}, {r, 0, 0}};
   State s = rigid_state(x, Vec3(0.1, 0.0, 0.5), Vec3(0, 1e4, 0));
