@@ -9,12 +9,12 @@
 #include "validation/packing_cases.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <future>
 #include <string>
 
 #include "analysis/scene_packing.hpp"
 #include "analysis/structure.hpp"
+#include "dem/common/check.hpp"
 #include "dem/scene/deposition.hpp"
 
 namespace adem::validation {
@@ -35,12 +35,6 @@ struct Result {
   double phi = 0.0, z = 0.0, ad = 0.0;
   bool converged = false;
 };
-
-std::string format_ad(double ad) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", ad);
-  return b;
-}
 
 // Ad = ω / (2 ρ_p U0² R), R = r_p / 2  →  U0 = sqrt(ω / (2 ρ_p R Ad)).
 double velocity_for(double ad, double radius, double omega, double density) {
@@ -155,7 +149,7 @@ std::vector<Check> collapse_at_ad(bool quick, double ad, const std::vector<Combo
   const double band = 3.0 * sd / std::sqrt(2.0);
   std::vector<Check> c;
   for (std::size_t k = 0; k < mean.size(); ++k)
-    c.push_back(absolute("Ad " + format_ad(ad) + ", " + combos[k].name + ": phi (mean of 2 seeds)", grand, mean[k],
+    c.push_back(absolute("Ad " + check::format_value(ad) + ", " + combos[k].name + ": phi (mean of 2 seeds)", grand, mean[k],
                          std::max(band, 0.005), "3 x the seed spread of a 2-seed mean (pooled sd " +
                              std::to_string(sd).substr(0, 6) + "), at least 0.005"));
   for (std::size_t k = 0; k < runs.size(); ++k)

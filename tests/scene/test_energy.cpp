@@ -128,7 +128,7 @@ TEST_CASE("energy budget: another gravity (deposition.gravity) is used by the fl
   // One rebounding release (5 m/s) and a 20-particle sticking deposition at g = 2 m/s²: the release and rebound
   // flights are analytic parabolas under g, the integrated steps feel m·g, the budget books m·g·z. Had any of them
   // kept 9.81 m/s², the hand-over from flight to integration would change the energy by m·Δg·z and the budget
-  // would not close (m·(9.81 - 2)·z is 1.2 % of ½mU0² at z = 80 µm for the 0.5 m/s releases).
+  // would not close (m·(9.81 - 2)·z is 0.5 % of ½mU0² at z = 80 µm for the 0.5 m/s releases).
   const EnergyBudget one = run_budget(
       {"deposition.count=1", "deposition.velocity=5", "deposition.gravity=2", "run.time_step_fraction=0.02"});
   INFO("one rebounding particle: residual " << one.relative_residual());
