@@ -437,6 +437,35 @@ Matrix rebound_matrix(bool quick) {
   return m;
 }
 
+// The adhesion-controlled regime between the two: case c's particle and speed (r_p = 10 µm, U0 = 0.5 m/s,
+// ω = 30 mJ/m², Ad = 4.8; Table 3), where impacts stick but the captured particle rolls and slides into place, so
+// that φ (0.36–0.47 over E = 1e7–1e10 Pa, docs/parameters.md) depends on how it comes to rest. A sleep rule that
+// is accurate where every impact sticks at first contact can freeze these particles too early: sleeping below
+// 10× the default energy packs case c 0.008 denser at N = 1000 (docs/benchmarks.md), which neither scene above
+// resolves. N = 100 in the same narrow box and low release height (a packing ~6 d high); the reference is the
+// sticking scene's full run (sleep and analytic flight off, half the default step): at N = 100 it integrates
+// ~3e8 particle-steps, and a packing scatters by σ_φ ≈ 0.025, σ_Z ≈ 0.2, so 64 seeds give a standard error of
+// a difference of ≈ 0.0045 in φ and 0.035 in Z (the runs of a seed diverge: no sharper paired error).
+Matrix dense_matrix(bool quick) {
+  Matrix m;
+  const scene::SceneConfig defaults;
+  const Matrix sticking = settings_matrix(false);
+  const double r = 10.0 * defaults.particle.radius;  // 10 µm; U0 is the default 0.5 m/s
+  m.scene = {"particle.radius=" + num(r), "deposition.count=" + std::to_string(quick ? 24 : 100),
+             "deposition.box_length=" + num(10.0 * r), "deposition.release_height=" + num(4.0 * r)};
+  m.reference = sticking.reference;
+  m.seeds = quick ? 2 : 64;
+  m.case_a = false;
+  std::vector<std::string> names = {"default", "dt*2", "sleep-energy*10"};
+  if (!quick)
+    names = {"default", "dt*1.5", "dt*2", "stiffness/10", "no-flight", "sleep-energy*10", "sleep-time*0.5",
+             "sleep-time*2", "skin*0.5"};
+  for (const auto& name : names)
+    for (const auto& st : sticking.settings)
+      if (st.name == name) m.settings.push_back(st);
+  return m;
+}
+
 // "%.Nf" (fixed, optionally with a sign) and "%.Ng" (general) without a non-literal format string.
 std::string fmt(const char* f, double v) {
   const std::string spec(f);
@@ -459,7 +488,11 @@ struct Prepared {
 };
 
 Prepared prepare(const BenchOptions& o, const std::string& name) {
-  Prepared p{name, name == "rebound" ? rebound_matrix(o.quick) : settings_matrix(o.quick), {}};
+  Prepared p{name,
+             name == "rebound" ? rebound_matrix(o.quick)
+             : name == "dense" ? dense_matrix(o.quick)
+                               : settings_matrix(o.quick),
+             {}};
   Matrix& m = p.m;
   scene::SceneConfig& base = p.base;
   if (o.seeds > 0) m.seeds = o.seeds;
@@ -745,58 +778,77 @@ json run_matrix(const BenchOptions& o, Prepared& p, const fs::path& dir) {
   return out;
 }
 
-// `--matrix both`: the sticking and the rebounding matrix, and one front over the settings both have. A setting's
-// combined score is the larger of its two scores with the collision error (each scene's packing errors, and the
-// restitution of its material), its cost the sum of its mean CPU times in the two scenes: the defaults must be
-// accurate where impacts stick and where they rebound.
-void write_combined(const json& sticking, const json& rebound, const fs::path& dir) {
+// `--matrix both` (the sticking and the rebounding scene) and `--matrix all` (also the dense one): one front over
+// the settings every matrix has. A setting's combined score is the largest of its scores with the collision error
+// (each scene's packing errors, and the restitution of its material), its cost the sum of its mean CPU times in
+// the scenes: the defaults must be accurate where impacts stick at first contact, where they rebound, and where a
+// captured particle rolls into place.
+void write_combined(const std::string& name, const std::vector<std::pair<std::string, json>>& matrices,
+                    const fs::path& dir) {
   struct Entry {
     std::string name;
-    double cpu, score, score_sticking, score_rebound;
-    bool is_default;
+    double cpu = 0.0, score = 0.0;
+    std::vector<double> scores;  // per matrix, in the order of `matrices`
+    bool is_default = false;
     bool pareto = false;
   };
   std::vector<Entry> entries;
-  for (const auto& a : sticking["settings"])
-    for (const auto& b : rebound["settings"])
-      if (a["name"] == b["name"]) {
-        const double sa = a["error_score_with_collision"].get<double>();
-        const double sb = b["error_score_with_collision"].get<double>();
-        entries.push_back({a["name"].get<std::string>(), a["cpu_time_s"].get<double>() + b["cpu_time_s"].get<double>(),
-                           std::max(sa, sb), sa, sb, a["default"].get<bool>()});
-      }
+  for (const auto& a : matrices.front().second["settings"]) {
+    Entry e{a["name"].get<std::string>(), 0.0, 0.0, {}, a["default"].get<bool>(), false};
+    for (const auto& [mname, mj] : matrices)
+      for (const auto& b : mj["settings"])
+        if (b["name"] == a["name"]) {
+          const double sb = b["error_score_with_collision"].get<double>();
+          e.cpu += b["cpu_time_s"].get<double>();
+          e.score = std::max(e.score, sb);
+          e.scores.push_back(sb);
+        }
+    if (e.scores.size() == matrices.size()) entries.push_back(e);  // in every matrix
+  }
   for (auto& e : entries) {
     bool dominated = false;
     for (const auto& f : entries)
       if (&f != &e && dominates(f.cpu, f.score, e.cpu, e.score)) dominated = true;
     e.pareto = !dominated;
   }
+  // The scenes by their role: `settings` is the sticking scene.
+  auto scene_of = [](const std::string& m) { return m == "settings" ? std::string("sticking") : m; };
+  std::string names;
+  for (const auto& [mname, mj] : matrices) names += (names.empty() ? "" : ", ") + mname;
   json out;
   out["version"] = ADEM_VERSION;
   out["git_revision"] = ADEM_GIT_REVISION;
-  out["matrix"] = "both";
+  out["matrix"] = name;
+  out["matrices"] = json::array();
+  for (const auto& [mname, mj] : matrices) out["matrices"].push_back(mname);
   out["definition"] =
-      "settings run in both matrices; cpu_time_s = sum of the mean CPU times per run in the two scenes; "
-      "error_score = max of the two error_score_with_collision";
+      "settings run in every matrix; cpu_time_s = sum of the mean CPU times per run in the scenes; "
+      "error_score = max of the error_score_with_collision of the scenes (error_score_<scene>)";
   json rows = json::array();
   std::ostringstream md;
-  md << "# adem bench (matrices settings and rebound: the combined front)\n\n"
-     << "Settings run in both scenes. Cost: the sum of the mean CPU times per run in the two scenes; score: the "
-        "larger of the two scores with the collision error (settings/bench.md, rebound/bench.md). "
-        "P = on the front, D = the defaults.\n\n"
-     << "| setting | cpu s (sum) | score, sticking | score, rebound | combined score | Pareto | default |\n"
-     << "|---|---|---|---|---|---|---|\n";
+  md << "# adem bench (matrices " << names << ": the combined front)\n\n"
+     << "Settings run in every scene. Cost: the sum of the mean CPU times per run in the scenes; score: the "
+        "largest of the scores with the collision error (<matrix>/bench.md). P = on the front, D = the "
+        "defaults.\n\n"
+     << "| setting | cpu s (sum) |";
+  for (const auto& [mname, mj] : matrices) md << " score, " << scene_of(mname) << " |";
+  md << " combined score | Pareto | default |\n|---|---|";
+  for (std::size_t i = 0; i < matrices.size(); ++i) md << "---|";
+  md << "---|---|---|\n";
   for (const auto& e : entries) {
-    rows.push_back({{"name", e.name},
-                    {"cpu_time_s", e.cpu},
-                    {"error_score_sticking", e.score_sticking},
-                    {"error_score_rebound", e.score_rebound},
-                    {"error_score", e.score},
-                    {"pareto", e.pareto},
-                    {"default", e.is_default}});
-    md << "| " << e.name << " | " << fmt("%.3f", e.cpu) << " | " << fmt("%.2f", e.score_sticking) << " | "
-       << fmt("%.2f", e.score_rebound) << " | " << fmt("%.2f", e.score) << " | " << (e.pareto ? "**P**" : "")
-       << " | " << (e.is_default ? "**D**" : "") << " |\n";
+    json r = {{"name", e.name},
+              {"cpu_time_s", e.cpu},
+              {"error_score", e.score},
+              {"pareto", e.pareto},
+              {"default", e.is_default}};
+    md << "| " << e.name << " | " << fmt("%.3f", e.cpu) << " |";
+    for (std::size_t i = 0; i < matrices.size(); ++i) {
+      r["error_score_" + scene_of(matrices[i].first)] = e.scores[i];
+      md << " " << fmt("%.2f", e.scores[i]) << " |";
+    }
+    md << " " << fmt("%.2f", e.score) << " | " << (e.pareto ? "**P**" : "") << " | "
+       << (e.is_default ? "**D**" : "") << " |\n";
+    rows.push_back(r);
   }
   out["settings"] = rows;
   io::write_text_atomically(dir / "bench.json", out.dump(2) + "\n");
@@ -807,22 +859,32 @@ void write_combined(const json& sticking, const json& rebound, const fs::path& d
 
 void run_bench(const BenchOptions& o) {
   if (o.out.empty()) throw InputError("out", "is required (the output directory)");
-  if (o.matrix != "settings" && o.matrix != "rebound" && o.matrix != "both")
+  const std::vector<std::string> single = {"settings", "rebound", "dense"};
+  const bool is_single = std::find(single.begin(), single.end(), o.matrix) != single.end();
+  if (!is_single && o.matrix != "both" && o.matrix != "all")
     throw InputError("matrix", "unknown matrix '" + o.matrix +
-                                   "' (allowed: settings, rebound, both; scaling is bench/scaling.sh)");
+                                   "' (allowed: settings, rebound, dense, both, all; scaling is bench/scaling.sh)");
   if (o.seeds != -1 && (o.seeds < 1 || o.seeds > 2000))
     throw InputError("seeds", "must be in [1, 2000], got " + std::to_string(o.seeds));
   if (o.jobs < 1 || o.jobs > 64) throw InputError("jobs", "must be in [1, 64], got " + std::to_string(o.jobs));
-  if (o.matrix != "both") {
+  if (is_single) {
     Prepared p = prepare(o, o.matrix);
     run_matrix(o, p, o.out);
     return;
   }
-  Prepared sticking = prepare(o, "settings"), rebound = prepare(o, "rebound");  // both validated first
+  // `all` runs the dense scene first, then the two of `both`; each scene's table is written when it is done.
+  const std::vector<std::string> names =
+      o.matrix == "both" ? std::vector<std::string>{"settings", "rebound"}
+                         : std::vector<std::string>{"dense", "settings", "rebound"};
+  std::vector<Prepared> prepared;
+  for (const auto& n : names) prepared.push_back(prepare(o, n));  // every matrix validated before any run
   const fs::path dir = o.out;
-  const json a = run_matrix(o, sticking, dir / "settings");
-  const json b = run_matrix(o, rebound, dir / "rebound");
-  write_combined(a, b, dir);
+  std::vector<std::pair<std::string, json>> results;
+  for (auto& p : prepared) results.emplace_back(p.name, run_matrix(o, p, dir / p.name));
+  // The sticking scene first in the combined table, as in `both`.
+  std::stable_sort(results.begin(), results.end(),
+                   [&](const auto& x, const auto& y) { return (x.first == "settings") > (y.first == "settings"); });
+  write_combined(o.matrix, results, dir);
 }
 
 void register_bench(CLI::App& app) {
@@ -833,9 +895,9 @@ void register_bench(CLI::App& app) {
   c->add_option("--seeds", o->seeds, "Seeds 1..N per setting (default 64, rebound 512; quick 2)");
   c->add_option("--jobs", o->jobs, "Runs side by side, one thread each (default 2)");
   c->add_option("--matrix", o->matrix,
-                "Matrix: settings (sticking scene, every skip), rebound (rebounding scene, time step and "
-                "stiffness) or both (the two, and one front over the settings they share); the scaling study is "
-                "bench/scaling.sh");
+                "Matrix: settings (sticking scene, every skip), rebound (rebounding scene), dense (Ad = 4.8, "
+                "captured particles rolling into place), both (settings and rebound, and one front over the "
+                "settings they share) or all (the three and one front); the scaling study is bench/scaling.sh");
   c->add_option("--set", o->sets, "Override a key of the bench scene: --set deposition.count=60 (repeatable)");
   c->add_option("--out", o->out, "Output directory: bench.json, bench.md, reference/ (cached reference runs)");
   c->add_flag("--quiet", o->quiet, "No per-run progress lines on stderr");

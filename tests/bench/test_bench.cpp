@@ -1,10 +1,12 @@
 // adem bench --quick: runs the small matrix once (about a minute) and checks bench.json.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -132,21 +134,32 @@ TEST_CASE("adem bench --matrix rebound --quick: the rebounding scene against a c
         rows.at(0).at("collision_error").at("max_abs_delta_restitution").get<double>());
 }
 
-TEST_CASE("adem bench --matrix both --quick: one front over the settings of both scenes", "[bench]") {
-  const fs::path dir = fs::path(ADEM_BENCH_WORK) / "both";
+TEST_CASE("adem bench --matrix all --quick: the dense scene and one front over the settings of the three", "[bench]") {
+  const fs::path dir = fs::path(ADEM_BENCH_WORK) / "all";
   fs::remove_all(dir);
-  REQUIRE(run("bench --matrix both --quick --out " + dir.string()) == 0);
+  REQUIRE(run("bench --matrix all --quick --out " + dir.string()) == 0);
   CHECK_FALSE(leftovers(dir));
   auto load = [](const fs::path& p) {
     std::ifstream in(p);
     return json::parse(in);
   };
   const json sticking = load(dir / "settings" / "bench.json"), rebound = load(dir / "rebound" / "bench.json");
+  const json dense = load(dir / "dense" / "bench.json");
   const json combined = load(dir / "bench.json");
   CHECK(sticking.at("matrix") == "settings");
   CHECK(rebound.at("matrix") == "rebound");
+  CHECK(dense.at("matrix") == "dense");
+  CHECK(combined.at("matrices") == json::array({"settings", "dense", "rebound"}));
+  // Case c's particle at the default speed (Table 3: r_p = 10 µm, U0 = 0.5 m/s), against the sticking scene's
+  // full reference (sleep and flight off, half the step).
+  CHECK(dense.at("scene").at("particle").at("radius").get<double>() == Approx(1e-5).epsilon(1e-12));
+  CHECK(dense.at("scene").at("deposition").at("velocity").get<double>() == Approx(0.5).epsilon(1e-12));
+  CHECK(dense.at("reference_overrides") == sticking.at("reference_overrides"));
+  CHECK(dense.at("reference").at("skip_factor").get<double>() == Approx(1.0));
   const json& rows = combined.at("settings");
-  REQUIRE(rows.size() == rebound.at("settings").size());  // every rebound setting is in the sticking matrix
+  std::vector<std::string> names;
+  for (const auto& r : rows) names.push_back(r.at("name").get<std::string>());
+  CHECK(names == std::vector<std::string>{"default", "dt*2"});  // the quick settings all three share
   int defaults = 0;
   for (const auto& r : rows) {
     INFO(r.at("name").get<std::string>());
@@ -156,11 +169,14 @@ TEST_CASE("adem bench --matrix both --quick: one front over the settings of both
       FAIL("missing in one matrix");
       return json();
     };
-    const json a = find(sticking), b = find(rebound);
-    CHECK(r.at("cpu_time_s").get<double>() ==
-          Approx(a.at("cpu_time_s").get<double>() + b.at("cpu_time_s").get<double>()));
-    CHECK(r.at("error_score").get<double>() == Approx(std::max(a.at("error_score_with_collision").get<double>(),
-                                                               b.at("error_score_with_collision").get<double>())));
+    const json a = find(sticking), b = find(rebound), c = find(dense);
+    CHECK(r.at("cpu_time_s").get<double>() == Approx(a.at("cpu_time_s").get<double>() +
+                                                     b.at("cpu_time_s").get<double>() +
+                                                     c.at("cpu_time_s").get<double>()));
+    CHECK(r.at("error_score_dense").get<double>() == c.at("error_score_with_collision").get<double>());
+    CHECK(r.at("error_score").get<double>() == Approx(std::max({a.at("error_score_with_collision").get<double>(),
+                                                                b.at("error_score_with_collision").get<double>(),
+                                                                c.at("error_score_with_collision").get<double>()})));
     bool dominated = false;
     for (const auto& o : rows)
       if (&o != &r && dominates(o, r)) dominated = true;
@@ -168,4 +184,19 @@ TEST_CASE("adem bench --matrix both --quick: one front over the settings of both
     if (r.at("default").get<bool>()) ++defaults;
   }
   CHECK(defaults == 1);
+}
+
+TEST_CASE("adem bench --matrix both --quick: the sticking and the rebounding scene only", "[bench]") {
+  const fs::path dir = fs::path(ADEM_BENCH_WORK) / "both";
+  fs::remove_all(dir);
+  REQUIRE(run("bench --matrix both --quick --out " + dir.string()) == 0);
+  std::ifstream in(dir / "bench.json");
+  const json combined = json::parse(in);
+  CHECK(combined.at("matrices") == json::array({"settings", "rebound"}));
+  CHECK_FALSE(fs::exists(dir / "dense"));
+  for (const auto& r : combined.at("settings")) {
+    CHECK(r.contains("error_score_sticking"));
+    CHECK(r.contains("error_score_rebound"));
+    CHECK_FALSE(r.contains("error_score_dense"));
+  }
 }
