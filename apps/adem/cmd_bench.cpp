@@ -400,15 +400,29 @@ Matrix settings_matrix(bool quick) {
   return m;
 }
 
+// The rows the rebounding and the dense scene run: the sticking matrix's own (one definition, so that the combined
+// front compares like with like) that change the collision itself (the time step, the reduced stiffness), the
+// sleep, skin and flight settings that were cheaper than the defaults in the sticking scene, and sleep-time*2.
+std::vector<Setting> shared_rows(bool quick) {
+  std::vector<std::string> names = {"default", "dt*2", "stiffness/10"};
+  if (!quick)
+    names = {"default", "dt*1.5", "dt*2", "stiffness/10", "no-flight", "sleep-energy*10", "sleep-time*0.5",
+             "sleep-time*2", "skin*0.5"};
+  std::vector<Setting> rows;
+  const Matrix sticking = settings_matrix(false);
+  for (const auto& name : names)
+    for (const auto& st : sticking.settings)
+      if (st.name == name) rows.push_back(st);
+  return rows;
+}
+
 // The rebounding regime: what the sticking scene of `settings` cannot measure. Case e's material and speed
 // (r_p = 10 µm, U0 = 1.118 m/s, ω = 30 mJ/m², Ad = 0.96; Table 3), where most impacts rebound and a packing's φ and
 // Z depend on the restitution; the same narrow box (N = 50, L = 10 r_p) and low release height. The reference is
 // converged in the time step (half the default fraction) with the skips on and quiet for twice the default time:
 // a full reference here (sleep off: every settled particle integrated through rebound flights of tenths of a
 // second) costs more than 10 minutes per seed, and what the skips cost is the `settings` matrix's measurement.
-// The rows are the settings that change the collision itself (the time step, the reduced stiffness), the sleep,
-// skin and flight settings that were cheaper than the defaults in the sticking scene, and sleep-time*2. The
-// packings of one seed diverge completely after the first rebounds, so φ and Z are ensemble means: at N = 50 one
+// The rows: shared_rows. The packings of one seed diverge completely after the first rebounds, so φ and Z are ensemble means: at N = 50 one
 // packing scatters by σ_φ ≈ 0.05, σ_Z ≈ 0.2, and 512 seeds bring the standard error of a difference to ≈ 0.003
 // in φ and 0.012 in Z, about half the goals.
 Matrix rebound_matrix(bool quick) {
@@ -425,15 +439,7 @@ Matrix rebound_matrix(bool quick) {
                  "run.sleep_periods=" + num(2.0 * defaults.run.sleep_periods)};
   m.seeds = quick ? 2 : 512;
   m.case_a = false;
-  // The same rows as the sticking matrix (one definition, so that the combined front compares like with like).
-  const Matrix sticking = settings_matrix(false);
-  std::vector<std::string> names = {"default", "dt*2", "stiffness/10"};
-  if (!quick)
-    names = {"default", "dt*1.5", "dt*2", "stiffness/10", "no-flight", "sleep-energy*10", "sleep-time*0.5",
-             "sleep-time*2", "skin*0.5"};
-  for (const auto& name : names)
-    for (const auto& st : sticking.settings)
-      if (st.name == name) m.settings.push_back(st);
+  m.settings = shared_rows(quick);
   return m;
 }
 
@@ -449,20 +455,13 @@ Matrix rebound_matrix(bool quick) {
 Matrix dense_matrix(bool quick) {
   Matrix m;
   const scene::SceneConfig defaults;
-  const Matrix sticking = settings_matrix(false);
   const double r = 10.0 * defaults.particle.radius;  // 10 µm; U0 is the default 0.5 m/s
   m.scene = {"particle.radius=" + num(r), "deposition.count=" + std::to_string(quick ? 24 : 100),
              "deposition.box_length=" + num(10.0 * r), "deposition.release_height=" + num(4.0 * r)};
-  m.reference = sticking.reference;
+  m.reference = settings_matrix(false).reference;
   m.seeds = quick ? 2 : 64;
   m.case_a = false;
-  std::vector<std::string> names = {"default", "dt*2", "sleep-energy*10"};
-  if (!quick)
-    names = {"default", "dt*1.5", "dt*2", "stiffness/10", "no-flight", "sleep-energy*10", "sleep-time*0.5",
-             "sleep-time*2", "skin*0.5"};
-  for (const auto& name : names)
-    for (const auto& st : sticking.settings)
-      if (st.name == name) m.settings.push_back(st);
+  m.settings = shared_rows(quick);
   return m;
 }
 

@@ -159,7 +159,7 @@ TEST_CASE("adem bench --matrix all --quick: the dense scene and one front over t
   const json& rows = combined.at("settings");
   std::vector<std::string> names;
   for (const auto& r : rows) names.push_back(r.at("name").get<std::string>());
-  CHECK(names == std::vector<std::string>{"default", "dt*2"});  // the quick settings all three share
+  CHECK(names == std::vector<std::string>{"default", "dt*2", "stiffness/10"});  // the quick rows of all three
   int defaults = 0;
   for (const auto& r : rows) {
     INFO(r.at("name").get<std::string>());
