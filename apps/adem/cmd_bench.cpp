@@ -422,9 +422,9 @@ std::vector<Setting> shared_rows(bool quick) {
 // converged in the time step (half the default fraction) with the skips on and quiet for twice the default time:
 // a full reference here (sleep off: every settled particle integrated through rebound flights of tenths of a
 // second) costs more than 10 minutes per seed, and what the skips cost is the `settings` matrix's measurement.
-// The rows: shared_rows. The packings of one seed diverge completely after the first rebounds, so φ and Z are ensemble means: at N = 50 one
-// packing scatters by σ_φ ≈ 0.05, σ_Z ≈ 0.2, and 512 seeds bring the standard error of a difference to ≈ 0.003
-// in φ and 0.012 in Z, about half the goals.
+// The rows: shared_rows. The packings of one seed diverge completely after the first rebounds, so φ and Z are
+// ensemble means: at N = 50 one packing scatters by σ_φ ≈ 0.05, σ_Z ≈ 0.2, and 512 seeds bring the standard error
+// of a difference to ≈ 0.003 in φ and 0.012 in Z, about half the goals.
 Matrix rebound_matrix(bool quick) {
   Matrix m;
   const scene::SceneConfig defaults;
@@ -448,10 +448,11 @@ Matrix rebound_matrix(bool quick) {
 // that φ (0.35–0.47 over E = 1e7–1e10 Pa, docs/parameters.md) depends on how it comes to rest. A sleep rule that
 // is accurate where every impact sticks at first contact can freeze these particles too early: sleeping below
 // 10× the default energy packs Ad = 4.8 about 0.006 denser (pooled over four measurements, docs/benchmarks.md),
-// which the other two scenes do not see and 64 seeds of this one alone do not resolve. N = 100 in the same narrow box and low release height (a packing ~6 d high); the reference is the
-// sticking scene's full run (sleep and analytic flight off, half the default step): at N = 100 it integrates
-// ~3e8 particle-steps, and a packing scatters by σ_φ ≈ 0.025, σ_Z ≈ 0.2, so 64 seeds give a standard error of
-// a difference of ≈ 0.0045 in φ and 0.035 in Z (the runs of a seed diverge: no sharper paired error).
+// which the other two scenes do not see and 64 seeds of this one alone do not resolve. N = 100 in the same narrow
+// box and low release height (a packing ~6 d high); the reference is the sticking scene's full run (sleep and
+// analytic flight off, half the default step): at N = 100 it integrates ~2.6e8 particle-steps, and a packing
+// scatters by σ_φ ≈ 0.027, σ_Z ≈ 0.13, so 64 seeds give a standard error of a difference of ≈ 0.0047 in φ and
+// 0.023 in Z (the runs of a seed diverge: hardly a sharper paired error).
 Matrix dense_matrix(bool quick) {
   Matrix m;
   const scene::SceneConfig defaults;
