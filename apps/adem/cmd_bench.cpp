@@ -447,7 +447,7 @@ Matrix rebound_matrix(bool quick) {
 // ω = 30 mJ/m², Ad = 4.8; Table 3), where impacts stick but the captured particle rolls and slides into place, so
 // that φ (0.35–0.47 over E = 1e7–1e10 Pa, docs/parameters.md) depends on how it comes to rest. A sleep rule that
 // is accurate where every impact sticks at first contact can freeze these particles too early: sleeping below
-// 10× the default energy packs Ad = 4.8 about 0.006 denser (pooled over four measurements, docs/benchmarks.md),
+// 10× the default energy packs Ad = 4.8 about 0.005 denser (pooled over four measurements, docs/benchmarks.md),
 // which the other two scenes do not see and 64 seeds of this one alone do not resolve. N = 100 in the same narrow
 // box and low release height (a packing ~6 d high); the reference is the sticking scene's full run (sleep and
 // analytic flight off, half the default step): at N = 100 it integrates ~2.6e8 particle-steps, and a packing
