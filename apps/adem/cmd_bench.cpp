@@ -778,38 +778,59 @@ json run_matrix(const BenchOptions& o, Prepared& p, const fs::path& dir) {
   return out;
 }
 
-// `--matrix both` (the sticking and the rebounding scene) and `--matrix all` (also the dense one): one front over
-// the settings every matrix has. A setting's combined score is the largest of its scores with the collision error
-// (each scene's packing errors, and the restitution of its material), its cost the sum of its mean CPU times in
-// the scenes: the defaults must be accurate where impacts stick at first contact, where they rebound, and where a
-// captured particle rolls into place.
+// `--matrix both` (the sticking and the rebounding scene) and `--matrix all` (also the dense one): two fronts over
+// the settings every matrix has; the defaults must be accurate where impacts stick at first contact, where they
+// rebound, and where a captured particle rolls into place.
+// - The worst-case front: a setting's combined score is the largest of its scores with the collision error (each
+//   scene's packing errors, and the restitution of its material), its cost the sum of its mean CPU times in the
+//   scenes; dominance in (summed cost, worst score).
+// - The per-scene front: the scenes' costs and scores are separate objectives (2 per scene); a setting dominates
+//   another if it is no slower and no less accurate in every scene and strictly better in one of those. A setting
+//   that is cheaper everywhere but less accurate in one regime is a trade-off here, not a better choice; and since
+//   no CPU times of different scenes are added, the front holds for scenes timed on different days.
+bool dominates_per_scene(const std::vector<double>& cost_a, const std::vector<double>& score_a,
+                         const std::vector<double>& cost_b, const std::vector<double>& score_b) {
+  bool strictly = false;
+  for (std::size_t i = 0; i < cost_a.size(); ++i) {
+    if (cost_a[i] > cost_b[i] || score_a[i] > score_b[i]) return false;
+    strictly = strictly || cost_a[i] < cost_b[i] || score_a[i] < score_b[i];
+  }
+  return strictly;
+}
+
 void write_combined(const std::string& name, const std::vector<std::pair<std::string, json>>& matrices,
                     const fs::path& dir) {
   struct Entry {
     std::string name;
     double cpu = 0.0, score = 0.0;
-    std::vector<double> scores;  // per matrix, in the order of `matrices`
+    std::vector<double> cpus, scores;  // per matrix, in the order of `matrices`
     bool is_default = false;
-    bool pareto = false;
+    bool pareto = false, pareto_per_scene = false;
   };
   std::vector<Entry> entries;
   for (const auto& a : matrices.front().second["settings"]) {
-    Entry e{a["name"].get<std::string>(), 0.0, 0.0, {}, a["default"].get<bool>(), false};
+    Entry e{a["name"].get<std::string>(), 0.0, 0.0, {}, {}, a["default"].get<bool>(), false, false};
     for (const auto& [mname, mj] : matrices)
       for (const auto& b : mj["settings"])
         if (b["name"] == a["name"]) {
           const double sb = b["error_score_with_collision"].get<double>();
-          e.cpu += b["cpu_time_s"].get<double>();
+          const double cb = b["cpu_time_s"].get<double>();
+          e.cpu += cb;
           e.score = std::max(e.score, sb);
+          e.cpus.push_back(cb);
           e.scores.push_back(sb);
         }
     if (e.scores.size() == matrices.size()) entries.push_back(e);  // in every matrix
   }
   for (auto& e : entries) {
-    bool dominated = false;
-    for (const auto& f : entries)
-      if (&f != &e && dominates(f.cpu, f.score, e.cpu, e.score)) dominated = true;
+    bool dominated = false, dominated_per_scene = false;
+    for (const auto& f : entries) {
+      if (&f == &e) continue;
+      if (dominates(f.cpu, f.score, e.cpu, e.score)) dominated = true;
+      if (dominates_per_scene(f.cpus, f.scores, e.cpus, e.scores)) dominated_per_scene = true;
+    }
     e.pareto = !dominated;
+    e.pareto_per_scene = !dominated_per_scene;
   }
   // The scenes by their role: `settings` is the sticking scene.
   auto scene_of = [](const std::string& m) { return m == "settings" ? std::string("sticking") : m; };
@@ -822,32 +843,43 @@ void write_combined(const std::string& name, const std::vector<std::pair<std::st
   out["matrices"] = json::array();
   for (const auto& [mname, mj] : matrices) out["matrices"].push_back(mname);
   out["definition"] =
-      "settings run in every matrix; cpu_time_s = sum of the mean CPU times per run in the scenes; "
-      "error_score = max of the error_score_with_collision of the scenes (error_score_<scene>)";
+      "settings run in every matrix; cpu_time_s = sum of the mean CPU times per run in the scenes "
+      "(cpu_time_s_<scene>); error_score = max of the error_score_with_collision of the scenes "
+      "(error_score_<scene>); pareto: not dominated in (cpu_time_s, error_score); pareto_per_scene: not dominated "
+      "with every cpu_time_s_<scene> and error_score_<scene> a separate objective";
   json rows = json::array();
   std::ostringstream md;
   md << "# adem bench (matrices " << names << ": the combined front)\n\n"
      << "Settings run in every scene. Cost: the sum of the mean CPU times per run in the scenes; score: the "
-        "largest of the scores with the collision error (<matrix>/bench.md). P = on the front, D = the "
-        "defaults.\n\n"
-     << "| setting | cpu s (sum) |";
+        "largest of the scores with the collision error (<matrix>/bench.md). P = on the worst-case front of "
+        "(summed cost, largest score); P/scene = on the per-scene front (each scene's CPU time and score a "
+        "separate objective); D = the defaults.\n\n"
+     << "| setting |";
+  for (const auto& [mname, mj] : matrices) md << " cpu s, " << scene_of(mname) << " |";
+  md << " cpu s (sum) |";
   for (const auto& [mname, mj] : matrices) md << " score, " << scene_of(mname) << " |";
-  md << " combined score | Pareto | default |\n|---|---|";
-  for (std::size_t i = 0; i < matrices.size(); ++i) md << "---|";
-  md << "---|---|---|\n";
+  md << " combined score | Pareto | Pareto per scene | default |\n|---|";
+  for (std::size_t i = 0; i < 2 * matrices.size(); ++i) md << "---|";
+  md << "---|---|---|---|---|\n";
   for (const auto& e : entries) {
     json r = {{"name", e.name},
               {"cpu_time_s", e.cpu},
               {"error_score", e.score},
               {"pareto", e.pareto},
+              {"pareto_per_scene", e.pareto_per_scene},
               {"default", e.is_default}};
-    md << "| " << e.name << " | " << fmt("%.3f", e.cpu) << " |";
+    md << "| " << e.name << " |";
+    for (std::size_t i = 0; i < matrices.size(); ++i) {
+      r["cpu_time_s_" + scene_of(matrices[i].first)] = e.cpus[i];
+      md << " " << fmt("%.3f", e.cpus[i]) << " |";
+    }
+    md << " " << fmt("%.3f", e.cpu) << " |";
     for (std::size_t i = 0; i < matrices.size(); ++i) {
       r["error_score_" + scene_of(matrices[i].first)] = e.scores[i];
       md << " " << fmt("%.2f", e.scores[i]) << " |";
     }
     md << " " << fmt("%.2f", e.score) << " | " << (e.pareto ? "**P**" : "") << " | "
-       << (e.is_default ? "**D**" : "") << " |\n";
+       << (e.pareto_per_scene ? "**P/scene**" : "") << " | " << (e.is_default ? "**D**" : "") << " |\n";
     rows.push_back(r);
   }
   out["settings"] = rows;

@@ -173,6 +173,8 @@ TEST_CASE("adem bench --matrix all --quick: the dense scene and one front over t
     CHECK(r.at("cpu_time_s").get<double>() == Approx(a.at("cpu_time_s").get<double>() +
                                                      b.at("cpu_time_s").get<double>() +
                                                      c.at("cpu_time_s").get<double>()));
+    CHECK(r.at("cpu_time_s_dense").get<double>() == c.at("cpu_time_s").get<double>());
+    CHECK(r.at("cpu_time_s_sticking").get<double>() == a.at("cpu_time_s").get<double>());
     CHECK(r.at("error_score_dense").get<double>() == c.at("error_score_with_collision").get<double>());
     CHECK(r.at("error_score").get<double>() == Approx(std::max({a.at("error_score_with_collision").get<double>(),
                                                                 b.at("error_score_with_collision").get<double>(),
@@ -181,6 +183,22 @@ TEST_CASE("adem bench --matrix all --quick: the dense scene and one front over t
     for (const auto& o : rows)
       if (&o != &r && dominates(o, r)) dominated = true;
     CHECK(r.at("pareto").get<bool>() == !dominated);
+    // Per scene: dominated only by a setting no slower and no less accurate in each of the three scenes.
+    bool dominated_per_scene = false;
+    for (const auto& o : rows) {
+      if (&o == &r) continue;
+      bool no_worse = true, better = false;
+      for (const char* sc : {"sticking", "rebound", "dense"}) {
+        const double co = o.at(std::string("cpu_time_s_") + sc).get<double>();
+        const double cr = r.at(std::string("cpu_time_s_") + sc).get<double>();
+        const double so = o.at(std::string("error_score_") + sc).get<double>();
+        const double sr = r.at(std::string("error_score_") + sc).get<double>();
+        no_worse = no_worse && co <= cr && so <= sr;
+        better = better || co < cr || so < sr;
+      }
+      if (no_worse && better) dominated_per_scene = true;
+    }
+    CHECK(r.at("pareto_per_scene").get<bool>() == !dominated_per_scene);
     if (r.at("default").get<bool>()) ++defaults;
   }
   CHECK(defaults == 1);
