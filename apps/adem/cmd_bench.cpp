@@ -1,7 +1,8 @@
 // adem bench: run time against error. For a reference scene, a matrix of engine settings (time-step fraction,
 // sleep thresholds, analytic flight and sleeping on/off, neighbour skin) is run over many seeds, in-process with
-// `--jobs` runs side by side (each in its own thread, timed by that thread's CPU clock), and compared with a converged full reference: sleeping off, analytic flight off and a
-// smaller time-step fraction, so that every released particle is integrated at every step.
+// `--jobs` runs side by side (each in its own thread, timed by that thread's CPU clock; seed by seed, every setting
+// of a seed before the next), and compared with a converged full reference: sleeping off, analytic flight off and
+// a smaller time-step fraction, so that every released particle is integrated at every step.
 //
 // Error against the reference. A skip run and the full run of the same seed diverge chaotically after the first
 // few contacts (the packings are different samples of the same ensemble), so a paired difference is not an error
@@ -23,12 +24,13 @@
 #include <time.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -36,6 +38,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "adem_version.hpp"
@@ -180,18 +183,31 @@ RunResult run_one(const scene::SceneConfig& base, const std::vector<std::string>
   return r;
 }
 
-// Runs fn(k) for k in `items`, at most `jobs` at a time, each in its own thread; results in the order of items.
+// Runs fn(k) for k in `items` on `jobs` threads, each taking the next item when its run is done (runs of very
+// different lengths, as the settings of one seed are, keep both cores busy); results in the order of items. The
+// first exception stops the handing out of items and is rethrown after the running ones finish.
 template <class Fn>
 std::vector<RunResult> run_parallel(const std::vector<int>& items, int jobs, Fn fn) {
   std::vector<RunResult> out(items.size());
-  std::size_t next = 0;
-  while (next < items.size()) {
-    std::vector<std::future<RunResult>> batch;
-    const std::size_t first = next;
-    for (; next < items.size() && next - first < static_cast<std::size_t>(jobs); ++next)
-      batch.push_back(std::async(std::launch::async, fn, items[next]));
-    for (std::size_t b = 0; b < batch.size(); ++b) out[first + b] = batch[b].get();
-  }
+  std::atomic<std::size_t> next{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < items.size(); i = next++) {
+      try {
+        out[i] = fn(items[i]);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = items.size();
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  const std::size_t n = std::min(items.size(), static_cast<std::size_t>(jobs));
+  for (std::size_t t = 0; t < n; ++t) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
   return out;
 }
 
@@ -573,19 +589,26 @@ json run_matrix(const BenchOptions& o, Prepared& p, const fs::path& dir) {
     std::vector<RunResult> runs;
     json summary;
   };
-  std::vector<int> seeds;
-  for (int k = 1; k <= m.seeds; ++k) seeds.push_back(k);
+  // The runs go seed by seed, every setting of a seed before the next seed: on a shared machine whose speed drifts
+  // over the tens of minutes a matrix takes, each setting's mean CPU time then samples the same stretch of it, so
+  // the cost ratios between settings (the front's cost axis) do not carry the drift.
   std::vector<Row> rows;
-  for (const auto& st : m.settings) {
-    Row row{&st, {}, {}};
-    row.runs = run_parallel(seeds, o.jobs, [&](int k) {
-      RunResult r = run_one(base, st.sets, k);
-      say("  " + st.name + " seed " + std::to_string(k) + ": " + fmt("%.2f", r.wall) + " s (cpu " +
-          fmt("%.2f", r.cpu) + " s)");
-      return r;
-    });
-    rows.push_back(std::move(row));
-  }
+  for (const auto& st : m.settings)
+    rows.push_back(Row{&st, std::vector<RunResult>(static_cast<std::size_t>(m.seeds)), {}});
+  const int n_settings = static_cast<int>(m.settings.size());
+  std::vector<int> items;  // seed-major: item = (seed - 1) * n_settings + setting
+  for (int i = 0; i < m.seeds * n_settings; ++i) items.push_back(i);
+  const std::vector<RunResult> done = run_parallel(items, o.jobs, [&](int i) {
+    const Setting& st = m.settings[static_cast<std::size_t>(i % n_settings)];
+    const int k = i / n_settings + 1;
+    RunResult r = run_one(base, st.sets, k);
+    say("  " + st.name + " seed " + std::to_string(k) + ": " + fmt("%.2f", r.wall) + " s (cpu " +
+        fmt("%.2f", r.cpu) + " s)");
+    return r;
+  });
+  for (int i = 0; i < m.seeds * n_settings; ++i)
+    rows[static_cast<std::size_t>(i % n_settings)].runs[static_cast<std::size_t>(i / n_settings)] =
+        done[static_cast<std::size_t>(i)];
 
   const auto phi_of = [](const RunResult& r) { return r.phi; };
   const auto z_of = [](const RunResult& r) { return r.z; };

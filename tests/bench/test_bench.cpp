@@ -73,6 +73,13 @@ TEST_CASE("adem bench --quick: table, reference, Pareto front", "[bench]") {
     CHECK(r.at("steps").get<double>() > 0.0);
     CHECK(r.at("particle_steps_integrated").get<double>() > 0.0);
     CHECK(r.at("runs").size() == static_cast<std::size_t>(seeds));
+    // The runs go seed by seed across the settings; each row keeps its own runs, in seed order.
+    for (int k = 0; k < seeds; ++k) {
+      const json& run_k = r.at("runs").at(static_cast<std::size_t>(k));
+      CHECK(run_k.at("seed").get<int>() == k + 1);
+      if (r.at("name") == "full") CHECK(run_k.at("skip_factor").get<double>() == Approx(1.0).epsilon(1e-12));
+      if (r.at("default").get<bool>()) CHECK(run_k.at("skip_factor").get<double>() > 1.0);
+    }
     const double phi = r.at("volume_fraction").at("mean").get<double>();
     CHECK(phi > 0.0);
     CHECK(phi < 0.74);
@@ -134,7 +141,7 @@ TEST_CASE("adem bench --matrix rebound --quick: the rebounding scene against a c
         rows.at(0).at("collision_error").at("max_abs_delta_restitution").get<double>());
 }
 
-TEST_CASE("adem bench --matrix all --quick: the dense scene and one front over the settings of the three", "[bench]") {
+TEST_CASE("adem bench --matrix all --quick: the dense scene and two fronts over the settings of the three", "[bench]") {
   const fs::path dir = fs::path(ADEM_BENCH_WORK) / "all";
   fs::remove_all(dir);
   REQUIRE(run("bench --matrix all --quick --out " + dir.string()) == 0);
