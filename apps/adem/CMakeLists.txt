@@ -1,6 +1,6 @@
 # Every cmd_*.cpp registers its own subcommand (commands.hpp); adding one needs no edit here.
 file(GLOB ADEM_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(adem main.cpp commands.cpp cli_common.cpp plot.cpp deposit_summary.cpp sweep_runner.cpp
+add_executable(adem main.cpp commands.cpp cli_common.cpp plot.cpp deposit_summary.cpp sweep_runner.cpp bench_matrices.cpp
                ${ADEM_COMMAND_SOURCES})
 adem_stamp_revision(adem ${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in
                     ${CMAKE_CURRENT_BINARY_DIR}/generated/adem_version.hpp)
