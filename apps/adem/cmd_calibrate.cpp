@@ -125,19 +125,27 @@ void run_sensitivity(const CalibrateOptions& o) {
                   p.youngs_modulus, p.restitution, p.runs, p.phi_mean, p.phi_sd, p.Z_mean, p.Z_sd);
     md << buf;
   }
-  // gnuplot data: one block per label (two blank lines between blocks), x, φ, sd, Z, sd.
+  // gnuplot data: one block per label (two blank lines between blocks), x, φ, sd, Z, sd, each block in
+  // ascending x (the reference point of a series comes first in a plan's order; the lines must not zigzag).
   for (const auto& l : labels) {
-    dE << "# " << l << "\n";
-    de << "# " << l << "\n";
+    std::vector<std::pair<double, std::string>> series_E, series_e;
     for (const auto& p : points) {
       if (p.label != l) continue;
-      std::snprintf(buf, sizeof buf, "%.6g %.6g %.6g %.6g %.6g\n", 0.0, p.phi_mean, p.phi_sd, p.Z_mean, p.Z_sd);
-      const std::string rest(std::strchr(buf, ' '));
-      if (p.restitution == o.reference_e) dE << p.youngs_modulus << rest;
-      if (p.youngs_modulus == o.reference_E) de << p.restitution << rest;
+      std::snprintf(buf, sizeof buf, " %.6g %.6g %.6g %.6g\n", p.phi_mean, p.phi_sd, p.Z_mean, p.Z_sd);
+      if (p.restitution == o.reference_e) series_E.emplace_back(p.youngs_modulus, buf);
+      if (p.youngs_modulus == o.reference_E) series_e.emplace_back(p.restitution, buf);
     }
-    dE << "\n\n";
-    de << "\n\n";
+    auto block = [&](std::ostringstream& out, std::vector<std::pair<double, std::string>>& series) {
+      std::sort(series.begin(), series.end());
+      out << "# " << l << "\n";
+      for (const auto& [x, rest] : series) {
+        std::snprintf(buf, sizeof buf, "%.6g", x);
+        out << buf << rest;
+      }
+      out << "\n\n";
+    };
+    block(dE, series_E);
+    block(de, series_e);
   }
   const fs::path dir = o.out;
   fs::create_directories(dir);
