@@ -3,7 +3,6 @@
 // predict the held-out rows of Table 1 and the cases of Table 3 at the calibrated (E, e) (docs/parameters.md).
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +20,7 @@
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/packing_writer.hpp"
 #include "dem/scene/deposition.hpp"
+#include "validation/sweep.hpp"
 #include "deposit_summary.hpp"
 #include "plot.hpp"
 
@@ -39,6 +39,7 @@ struct CalibrateOptions {
   cal::Target target;
   std::string out;
   bool verify = false;
+  std::string plans = std::string(ADEM_SOURCE_DIR) + "/validation/plans";
   std::vector<std::int64_t> seeds{1, 2};
   std::int64_t count = 1000;
   std::vector<std::string> sets;
@@ -49,42 +50,47 @@ struct CalibrateOptions {
 };
 
 // The paper's packings held out from the calibration (Liu, Li & Chen, Table 1 with N = 1000 and L = 20 r_p, and
-// Table 3). Table 3 gives Ad only; the (r_p, ω) chosen here for each Ad are this code's (U0 then follows from Ad,
-// DESIGN §1.7): the paper's ω = 30 mJ/m² series for the adhesive cases and ω = 0.1 mJ/m² for the two RCP cases.
-// Table 1's rows 1, 3, 5 are Table 3's a, b, c (same r_p, U0, ω and numbers).
+// Table 3), with the paper's φ and Z. Table 1's rows 1, 3, 5 are Table 3's a, b, c (same r_p, U0, ω and numbers).
+// Table 3 gives Ad only: the scenes (r_p, ω, U0 from Ad) are those of validation/plans/table3.toml, the plan
+// `adem figure table3` runs, so the held-out comparison and the reproduced Table 3 are the same packings.
 struct PaperCase {
   const char* label;
   const char* source;
-  double radius;            // r_p [m]
-  double work_of_adhesion;  // ω [J/m²]
   double Ad;
   double volume_fraction;   // the paper's φ
   double coordination;      // the paper's Z
 };
 
 const PaperCase paper_cases[] = {
-    {"a", "Table 1 row 1 = Table 3 a", 1e-6, 0.030, 48.0, 0.155, 2.24},
-    {"b", "Table 1 row 3 = Table 3 b", 5e-6, 0.030, 9.6, 0.265, 2.80},
-    {"c", "Table 1 row 5 = Table 3 c", 10e-6, 0.030, 4.8, 0.372, 3.18},
-    {"d", "Table 3 d", 10e-6, 0.030, 2.4, 0.436, 3.49},
-    {"e", "Table 3 e", 10e-6, 0.030, 0.96, 0.536, 4.11},
-    {"f", "Table 3 f", 10e-6, 1e-4, 2.5e-4, 0.642, 4.77},
-    {"g", "Table 3 g", 10e-6, 1e-4, 8.9e-5, 0.641, 5.69},
+    {"a", "Table 1 row 1 = Table 3 a", 48.0, 0.155, 2.24},  {"b", "Table 1 row 3 = Table 3 b", 9.6, 0.265, 2.80},
+    {"c", "Table 1 row 5 = Table 3 c", 4.8, 0.372, 3.18},   {"d", "Table 3 d", 2.4, 0.436, 3.49},
+    {"e", "Table 3 e", 0.96, 0.536, 4.11},                  {"f", "Table 3 f", 2.5e-4, 0.642, 4.77},
+    {"g", "Table 3 g", 8.9e-5, 0.641, 5.69},
 };
 
-scene::SceneConfig case_config(const CalibrateOptions& o, const PaperCase& pc, const cal::Result& r,
+// The plan's case of this label (its first seed), checked to be built for the paper's Ad.
+const validation::SweepCase& plan_case(const validation::SweepPlan& plan, const fs::path& file, const PaperCase& pc) {
+  for (const auto& c : plan.cases)
+    if (c.label == pc.label) {
+      if (!c.adhesion_target || std::abs(*c.adhesion_target / pc.Ad - 1.0) > 1e-9)
+        throw InputError("plans", file.string() + ": case " + pc.label + " is not built for Ad = " +
+                                      std::to_string(pc.Ad) + " (adhesion_parameter)");
+      return c;
+    }
+  throw InputError("plans", file.string() + " has no case " + pc.label);
+}
+
+// The plan's scene of the case (its keys in the plan's order, the seed aside), then the --set overrides, then the
+// calibrated (E, e), N and the seed.
+scene::SceneConfig case_config(const CalibrateOptions& o, const validation::SweepCase& pcase, const cal::Result& r,
                                std::int64_t seed) {
   scene::SceneConfig cfg;
+  for (const auto& [key, value] : pcase.overrides)
+    if (key != "run.seed") scene::apply_override(cfg, key + "=" + value);
   for (const auto& s : o.sets) scene::apply_override(cfg, s);
-  cfg.particle.radius = pc.radius;
-  cfg.material.work_of_adhesion = pc.work_of_adhesion;
   cfg.material.youngs_modulus = r.youngs_modulus;
   cfg.material.restitution = r.restitution;
   cfg.deposition.count = o.count;
-  cfg.deposition.box_length = 0.0;      // 20 r_p
-  cfg.deposition.release_height = 0.0;  // 4 L
-  // Ad = ω/(2 ρ_p U0² R), R = r_p/2  ->  U0 = sqrt(ω/(2 ρ_p R Ad)).
-  cfg.deposition.velocity = std::sqrt(pc.work_of_adhesion / (2.0 * cfg.particle.density * 0.5 * pc.radius * pc.Ad));
   cfg.run.seed = seed;
   scene::resolve(cfg);
   return cfg;
@@ -189,9 +195,14 @@ void run_calibrate(const CalibrateOptions& o) {
   const auto samples = cal::read_sweep(o.sweep, o.label, o.fixed_E, o.fixed_e);
   const cal::Surrogate sur = cal::fit(samples);
   const cal::Result r = cal::calibrate(sur, o.target);
-  // Validate the verification scenes before anything runs or is written.
-  if (o.verify)
-    for (const auto& pc : paper_cases) (void)case_config(o, pc, r, o.seeds.front());
+  // Load and validate the verification scenes before anything runs or is written.
+  validation::SweepPlan table3;
+  const fs::path table3_file = fs::path(o.plans) / "table3.toml";
+  if (o.verify) {
+    if (!fs::exists(table3_file)) throw InputError("plans", "no plan " + table3_file.string());
+    table3 = validation::load_plan(table3_file);
+    for (const auto& pc : paper_cases) (void)case_config(o, plan_case(table3, table3_file, pc), r, o.seeds.front());
+  }
 
   nlohmann::json j;
   j["version"] = ADEM_VERSION;
@@ -225,16 +236,19 @@ void run_calibrate(const CalibrateOptions& o) {
     std::printf("verify       depositions at the calibrated (E, e), N = %lld, seeds", static_cast<long long>(o.count));
     for (auto s : o.seeds) std::printf(" %lld", static_cast<long long>(s));
     std::printf(" (Table 1's N = 4000 rows are not run: they repeat rows 1, 3, 5 at L = 40 r_p)\n");
-    std::printf("  %-5s %-27s %8s %6s | %7s %7s %7s | %6s %6s %6s | %7s\n", "case", "source", "Ad", "U0", "phi",
-                "paper", "diff", "Z", "paper", "diff", "wall s");
+    std::printf("  %-5s %-27s %8s %6s %6s | %7s %7s %7s | %6s %6s %6s | %7s\n", "case", "source", "Ad", "r_p um",
+                "U0", "phi", "paper", "diff", "Z", "paper", "diff", "wall s");
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& pc : paper_cases) {
+      const validation::SweepCase& pcase = plan_case(table3, table3_file, pc);
       double phi_sum = 0.0, z_sum = 0.0, wall_sum = 0.0;
       nlohmann::json runs = nlohmann::json::array();
-      double U0 = 0.0;
+      double U0 = 0.0, radius = 0.0, omega = 0.0;
       for (auto seed : o.seeds) {
-        const scene::SceneConfig cfg = case_config(o, pc, r, seed);
+        const scene::SceneConfig cfg = case_config(o, pcase, r, seed);
         U0 = cfg.deposition.velocity;
+        radius = cfg.particle.radius;
+        omega = cfg.material.work_of_adhesion;
         scene::Deposition dep(cfg);
         const auto t0 = std::chrono::steady_clock::now();
         const bool converged = dep.run({}, {});
@@ -256,15 +270,15 @@ void run_calibrate(const CalibrateOptions& o) {
       }
       const double n = static_cast<double>(o.seeds.size());
       const double phi = phi_sum / n, z = z_sum / n;
-      std::printf("  %-5s %-27s %8.3g %6.3f | %7.4f %7.3f %+7.4f | %6.3f %6.2f %+6.3f | %7.1f\n", pc.label, pc.source,
-                  pc.Ad, U0, phi, pc.volume_fraction, phi - pc.volume_fraction, z, pc.coordination,
+      std::printf("  %-5s %-27s %8.3g %6.3g %6.3f | %7.4f %7.3f %+7.4f | %6.3f %6.2f %+6.3f | %7.1f\n", pc.label,
+                  pc.source, pc.Ad, radius * 1e6, U0, phi, pc.volume_fraction, phi - pc.volume_fraction, z, pc.coordination,
                   z - pc.coordination, wall_sum);
       std::fflush(stdout);
       rows.push_back({{"case", pc.label},
                       {"source", pc.source},
                       {"in_calibration", std::string(pc.label) == "a"},
-                      {"particle_radius", pc.radius},
-                      {"work_of_adhesion", pc.work_of_adhesion},
+                      {"particle_radius", radius},
+                      {"work_of_adhesion", omega},
                       {"adhesion_parameter", pc.Ad},
                       {"velocity", U0},
                       {"volume_fraction", phi},
@@ -299,6 +313,9 @@ void register_calibrate(CLI::App& app) {
   c->add_option("--seeds", o->seeds, "Seeds of the verification runs (default 1 2)")->delimiter(',');
   c->add_option("--count", o->count, "N of the verification runs (default 1000)");
   c->add_option("--set", o->sets, "Scene key override for the verification runs (repeatable)");
+  c->add_option("--plans", o->plans,
+                "Folder of the sweep plans: --verify runs table3.toml's scenes (default: the source tree's "
+                "validation/plans)");
   c->add_flag("--quiet", o->quiet, "Less output");
   c->add_flag("--sensitivity", o->sensitivity,
               "Instead of calibrating: tabulate and plot phi, Z of a one-factor-at-a-time sweep over E and e");

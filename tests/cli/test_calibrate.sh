@@ -2,7 +2,8 @@
 # adem calibrate --sensitivity contracts on a hand-made one-factor-at-a-time sweep (two seeds per point, rows in a
 # plan's order: the E series at e = 0.5 first, then the e series at E = 1e8 Pa without its reference point):
 # the table's mean +- sample sd, every plotted series in ascending x (the reference point sorted into the e
-# series, not drawn first), one error line and no output for a bad reference. Usage: test_calibrate.sh adem
+# series, not drawn first), one error line and no output for a bad reference; --verify runs the scenes of
+# table3.toml. Usage: test_calibrate.sh adem
 set -u
 adem="$1"
 work=$(mktemp -d)
@@ -53,6 +54,30 @@ if "$adem" calibrate --sweep "$sweep" --sensitivity --reference-restitution 1.5 
 else
   [ "$(wc -l < "$work/bad.err")" = 1 ] && grep -q "reference-restitution" "$work/bad.err" && [ ! -e "$work/bad" ] && ok \
     || ko "bad reference: $(cat "$work/bad.err")"
+fi
+
+# --verify deposits the held-out cases in the scenes of validation/plans/table3.toml (the plan of adem figure
+# table3): seven cases, d at r_p = 5 um and 1 m/s, e at 50 um and 0.5 m/s, f and g at 50 um (N = 3: seconds).
+grid="$work/grid.csv"  # a 3 x 3 (E, e) grid (the quadratic surrogate needs the cross term)
+{
+  echo "material.youngs_modulus,material.restitution,seed,volume_fraction,coordination_number"
+  for u in 7 8 9; do for e in 0.3 0.5 0.7; do
+    awk -v u=$u -v e=$e 'BEGIN { printf "1e%d,%s,1,%.4f,%.4f\n", u, e, 0.1 + 0.01 * u + 0.02 * e, 2.0 + 0.05 * u - 0.1 * e }'
+  done; done
+} > "$grid"
+"$adem" calibrate --sweep "$grid" --verify --count 3 --seeds 1 --out "$work/verify" > "$work/verify.log" 2>&1 \
+  || ko "calibrate --verify failed: $(tail -3 "$work/verify.log")"
+[ "$(grep -cE '^  [a-g] ' "$work/verify.log")" = 7 ] && ok || ko "expected 7 verified cases: $(cat "$work/verify.log")"
+grep -qE '^  d +Table 3 d +2\.4 +5 +1\.000 ' "$work/verify.log" && grep -qE '^  e +Table 3 e +0\.96 +50 +0\.500 ' "$work/verify.log" \
+  && ok || ko "d and e are not table3.toml's scenes: $(grep -E '^  [de] ' "$work/verify.log")"
+[ -f "$work/verify/verify/g-seed1/summary.json" ] && [ -f "$work/verify/calibration.json" ] && ok \
+  || ko "missing verify/g-seed1/summary.json or calibration.json"
+# A missing plan folder: one error line, nothing written.
+if "$adem" calibrate --sweep "$grid" --verify --plans "$work/none" --out "$work/noplans" > /dev/null 2> "$work/noplans.err"; then
+  ko "--plans without table3.toml was accepted"
+else
+  [ "$(wc -l < "$work/noplans.err")" = 1 ] && grep -q -- "--plans" "$work/noplans.err" && [ ! -e "$work/noplans" ] && ok \
+    || ko "missing plans: $(cat "$work/noplans.err")"
 fi
 
 echo "calibrate contracts: $pass passed, $fail failed"
