@@ -41,6 +41,7 @@ struct CalibrateOptions {
   bool verify = false;
   std::string plans = std::string(ADEM_SOURCE_DIR) + "/validation/plans";
   std::vector<std::int64_t> seeds{1, 2};
+  std::vector<std::string> cases;  // --verify: the labels to run (empty: all seven)
   std::int64_t count = 1000;
   std::vector<std::string> sets;
   bool quiet = false;
@@ -201,8 +202,14 @@ void run_calibrate(const CalibrateOptions& o) {
   if (o.verify) {
     if (!fs::exists(table3_file)) throw InputError("plans", "no plan " + table3_file.string());
     table3 = validation::load_plan(table3_file);
+    for (const auto& l : o.cases)
+      if (std::none_of(std::begin(paper_cases), std::end(paper_cases), [&](const PaperCase& pc) { return l == pc.label; }))
+        throw InputError("cases", "unknown case '" + l + "' (one of a, b, c, d, e, f, g)");
     for (const auto& pc : paper_cases) (void)case_config(o, plan_case(table3, table3_file, pc), r, o.seeds.front());
   }
+  auto chosen = [&](const PaperCase& pc) {
+    return o.cases.empty() || std::find(o.cases.begin(), o.cases.end(), pc.label) != o.cases.end();
+  };
 
   nlohmann::json j;
   j["version"] = ADEM_VERSION;
@@ -240,6 +247,7 @@ void run_calibrate(const CalibrateOptions& o) {
                 "U0", "phi", "paper", "diff", "Z", "paper", "diff", "wall s");
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& pc : paper_cases) {
+      if (!chosen(pc)) continue;
       const validation::SweepCase& pcase = plan_case(table3, table3_file, pc);
       double phi_sum = 0.0, z_sum = 0.0, wall_sum = 0.0;
       nlohmann::json runs = nlohmann::json::array();
@@ -311,6 +319,8 @@ void register_calibrate(CLI::App& app) {
   c->add_option("--out", o->out, "Output folder: calibration.json (and verify/<case>-seed<k>/ with --verify)");
   c->add_flag("--verify", o->verify, "Deposit the held-out paper cases (Tables 1 and 3) at the calibrated (E, e)");
   c->add_option("--seeds", o->seeds, "Seeds of the verification runs (default 1 2)")->delimiter(',');
+  c->add_option("--cases", o->cases, "--verify: only these cases (default a b c d e f g; f, g take hours)")
+      ->delimiter(',');
   c->add_option("--count", o->count, "N of the verification runs (default 1000)");
   c->add_option("--set", o->sets, "Scene key override for the verification runs (repeatable)");
   c->add_option("--plans", o->plans,

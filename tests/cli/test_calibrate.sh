@@ -72,6 +72,17 @@ grep -qE '^  d +Table 3 d +2\.4 +5 +1\.000 ' "$work/verify.log" && grep -qE '^  
   && ok || ko "d and e are not table3.toml's scenes: $(grep -E '^  [de] ' "$work/verify.log")"
 [ -f "$work/verify/verify/g-seed1/summary.json" ] && [ -f "$work/verify/calibration.json" ] && ok \
   || ko "missing verify/g-seed1/summary.json or calibration.json"
+# --cases runs only those; an unknown case is one error line naming --cases, nothing written.
+"$adem" calibrate --sweep "$grid" --verify --cases b,e --count 3 --seeds 1 --out "$work/two" > "$work/two.log" 2>&1 \
+  || ko "calibrate --verify --cases b,e failed: $(tail -3 "$work/two.log")"
+[ "$(grep -cE '^  [a-g] ' "$work/two.log")" = 2 ] && grep -qE '^  e ' "$work/two.log" && ok \
+  || ko "--cases b,e did not run exactly b and e: $(cat "$work/two.log")"
+if "$adem" calibrate --sweep "$grid" --verify --cases b,h --out "$work/badcase" > /dev/null 2> "$work/badcase.err"; then
+  ko "--cases h was accepted"
+else
+  [ "$(wc -l < "$work/badcase.err")" = 1 ] && grep -q -- "--cases" "$work/badcase.err" && [ ! -e "$work/badcase" ] && ok \
+    || ko "unknown case: $(cat "$work/badcase.err")"
+fi
 # A missing plan folder: one error line, nothing written.
 if "$adem" calibrate --sweep "$grid" --verify --plans "$work/none" --out "$work/noplans" > /dev/null 2> "$work/noplans.err"; then
   ko "--plans without table3.toml was accepted"
