@@ -8,5 +8,5 @@ set_tests_properties(sweep_contract PROPERTIES LABELS regression)
 add_test(NAME figure_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_figure.sh $<TARGET_FILE:adem>
          ${CMAKE_CURRENT_SOURCE_DIR}/figure-plans)
 set_tests_properties(figure_contract PROPERTIES LABELS regression)
-add_test(NAME calibrate_sensitivity_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate.sh $<TARGET_FILE:adem>)
-set_tests_properties(calibrate_sensitivity_contract PROPERTIES LABELS regression)
+add_test(NAME calibrate_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate.sh $<TARGET_FILE:adem>)
+set_tests_properties(calibrate_contract PROPERTIES LABELS regression)
