@@ -25,7 +25,12 @@
 #include "dem/contact/jkr.hpp"
 #include "dem/contact/model.hpp"
 #include "dem/contact/pair.hpp"
+#include "dem/core/box.hpp"
+#include "dem/core/cell_grid.hpp"
 #include "dem/core/contact_table.hpp"
+#include "dem/core/energy.hpp"
+#include "dem/core/force_pass.hpp"
+#include "dem/core/integrator.hpp"
 #include "dem/core/particles.hpp"
 #include "dem/scene/config.hpp"
 #include "dem/scene/deposition.hpp"
@@ -206,11 +211,13 @@ void BM_PairLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_PairLoop)->ArgsProduct({{4, 16, 64, 256, 1024, 4096}, {1, 2}})->UseRealTime();
 
-// The engine's per-particle step work on N active particles (one iteration = one step over all of them).
+// The engine's per-particle step work on N active particles (one iteration = one step over all of them): the
+// production integrator's kicks and drift (dem/core/integrator.hpp) and the pair list's staleness check.
 void BM_ParticleUpdate(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const scene::SceneConfig cfg;
   const double L = 20.0 * cfg.particle.radius, dt = case_a_dt(), skin = cfg.run.skin * cfg.particle.radius;
+  const contact::PairConstants pc = contact::make_pair(cfg.material, cfg.particle, cfg.particle);
   core::ParticleStore p;
   p.resize(n);
   std::mt19937_64 rng(3);
@@ -219,50 +226,28 @@ void BM_ParticleUpdate(benchmark::State& state) {
   for (std::uint32_t i = 0; i < n; ++i) {
     active[i] = i;
     p.x[i] = Vec3(L * u(rng), L * u(rng), L * u(rng));
-    p.x_at_build[i] = p.x[i];
     p.v[i] = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
     p.f[i] = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5) * 1e-9;
     p.t[i] = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5) * 1e-15;
     p.inv_mass[i] = 1.0 / cfg.particle.mass();
     p.inv_inertia[i] = 1.0 / cfg.particle.moment_of_inertia();
+    p.state[i] = core::State::active;
   }
-  const double h = 0.5 * dt, lim2 = 0.25 * skin * skin, half = 0.5 * L;
+  core::ForcePass pass(contact::JkrContact{}, pc, std::nullopt, skin, 1.0, n);
+  core::CellGrid grid;
+  grid.reset(L, L, L, 4.0 * cfg.particle.radius, n);
+  for (std::uint32_t i = 0; i < n; ++i) grid.insert(i, p.x[i]);
+  const core::PeriodicBox box{L, true};
+  pass.build(p, active, grid, box);  // (records the reference positions)
+  core::EnergyLedger ledger;         // off, as in a run without the energy budget
+  const double h = 0.5 * dt;
   for (auto _ : state) {
     for (std::uint32_t i : active) {
-      p.v[i] += p.f[i] * (h * p.inv_mass[i]);
-      p.w[i] += p.t[i] * (h * p.inv_inertia[i]);
-      Vec3& x = p.x[i];
-      x += p.v[i] * dt;
-      if (x.x() >= L)
-        x.x() -= L;
-      else if (x.x() < 0.0)
-        x.x() += L;
-      if (x.y() >= L)
-        x.y() -= L;
-      else if (x.y() < 0.0)
-        x.y() += L;
+      core::half_kick(p, i, h, ledger);
+      core::drift(p, i, dt, box);
     }
-    bool dirty = false;
-    for (std::uint32_t i : active) {
-      Vec3 d = p.x[i] - p.x_at_build[i];
-      if (d.x() > half)
-        d.x() -= L;
-      else if (d.x() < -half)
-        d.x() += L;
-      if (d.y() > half)
-        d.y() -= L;
-      else if (d.y() < -half)
-        d.y() += L;
-      if (d.squaredNorm() > lim2) {
-        dirty = true;
-        break;
-      }
-    }
-    benchmark::DoNotOptimize(dirty);
-    for (std::uint32_t i : active) {
-      p.v[i] += p.f[i] * (h * p.inv_mass[i]);
-      p.w[i] += p.t[i] * (h * p.inv_inertia[i]);
-    }
+    benchmark::DoNotOptimize(pass.stale(p, active, box));
+    for (std::uint32_t i : active) core::half_kick(p, i, h, ledger);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
@@ -306,9 +291,10 @@ void BM_Memory(benchmark::State& state) {
     core::ParticleStore p;
     p.resize(n);
     const auto rows = [](const auto&... v) { return ((v.capacity() * sizeof(v[0])) + ...); };
+    // (the rooms' own per-particle rows — the flights' start states and schedules, the pair list's reference
+    // positions, the sleep policy's wake positions — come on top)
     per_particle = static_cast<double>(rows(p.x, p.v, p.w, p.f, p.t, p.radius, p.mass, p.inv_mass, p.inv_inertia,
-                                            p.state, p.flight_x0, p.flight_v0, p.flight_t0, p.flight_wake,
-                                            p.quiet_time, p.sleep_epoch, p.x_at_build)) /
+                                            p.state, p.quiet_time, p.sleep_epoch)) /
                    static_cast<double>(n);
     const auto before = mallinfo2().uordblks;
     {

@@ -15,6 +15,10 @@ target_link_libraries(adem_dem PUBLIC adem_options Eigen3::Eigen HDF5::HDF5 PRIV
 target_sources(adem_dem PRIVATE
   core/cell_grid.cpp
   core/rigid_body.cpp
+  core/force_pass.cpp
+  core/sleep.cpp
+  core/flights.cpp
+  io/checkpoint.cpp
   scene/config.cpp
   scene/deposition.cpp
   io/packing_writer.cpp

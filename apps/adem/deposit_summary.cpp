@@ -6,6 +6,7 @@
 #include "analysis/packing.hpp"
 #include "analysis/scene_packing.hpp"
 #include "analysis/structure.hpp"
+#include "dem/scene/energy.hpp"
 
 namespace adem::cli {
 

@@ -1,13 +1,13 @@
-// Flight against flight (dem/scene/flight_reach.hpp): the reach time of two straight relative motions, the
+// Flight against flight (dem/core/flight_reach.hpp): the reach time of two straight relative motions, the
 // periodic-image horizon, and the rule for rigid bodies (within reach is reaching, even while the centres
 // separate), against their analytic values.
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "dem/scene/flight_reach.hpp"
+#include "dem/core/flight_reach.hpp"
 
 using namespace adem;
-using namespace adem::scene;
+using namespace adem::core;
 using Catch::Matchers::WithinRel;
 
 TEST_CASE("flight reach: approaching head-on, |d0 + dv t| = D at t = (|d0| - D)/|dv|", "[flight]") {

@@ -1,6 +1,6 @@
 #pragma once
 // When can two free flights first come within reach of each other (the flight-against-flight part of a flight's
-// schedule, Deposition::reach_of_flights)? Gravity cancels between two flights, so their separation
+// schedule, Flights::reach_of_flights in flights.hpp)? Gravity cancels between two flights, so their separation
 // d(t) = d0 + Δv·t is a straight line; they could touch once |d(t)| = D (radii plus skin) while approaching, the
 // smaller root of |Δv|²t² + 2(d0·Δv)t + |d0|² - D² = 0. d0 is the nearest periodic image; the other images are at
 // d0 + (mL, nL, 0), each at least L - |d0_xy| away in the plane, so none can come within reach before the horizon
@@ -15,7 +15,7 @@
 
 #include "dem/common/vec3.hpp"
 
-namespace adem::scene {
+namespace adem::core {
 
 struct FlightReach {
   double tau = std::numeric_limits<double>::infinity();      // time to reach [s] (0: now; inf: never)
@@ -42,4 +42,4 @@ inline FlightReach reach_between(const Vec3& d0, const Vec3& dv, double D, doubl
   return out;
 }
 
-}  // namespace adem::scene
+}  // namespace adem::core

@@ -1,0 +1,299 @@
+#include "dem/core/force_pass.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <tuple>
+
+#include "dem/common/check.hpp"
+#include "dem/common/error.hpp"
+
+namespace adem::core {
+
+ForcePass::ForcePass(contact::AnyContactLaw law, const contact::PairConstants& pp,
+                     const std::optional<contact::PairConstants>& pw, double skin, double max_overlap,
+                     std::size_t particles)
+    : law_(law), pp_(pp), pw_(pw.value_or(pp)), floor_(pw.has_value()), skin_(skin), max_overlap_(max_overlap) {
+  range_ = std::visit([&](const auto& l) { return l.range(pp_); }, law_);
+  if (floor_) range_ = std::max(range_, std::visit([&](const auto& l) { return l.range(pw_); }, law_));
+  reset(particles);
+}
+
+void ForcePass::reset(std::size_t particles) {
+  pairs_.clear();
+  table_.floor.assign(particles, ContactRecord{});
+  table_.pairs.clear();
+  count_.assign(particles, 0);
+  kick_ahead_.assign(particles, Vec3::Zero());
+  x_at_build_.assign(particles, Vec3::Zero());
+}
+
+void ForcePass::build(const ParticleStore& p, std::vector<std::uint32_t>& active, CellGrid& grid, const PeriodicBox& box) {
+  std::sort(active.begin(), active.end());
+  pairs_.clear();
+  for (std::uint32_t i : active) grid.move(i, p.x[i]);
+  for (std::uint32_t i : active) {
+    const Vec3 xi = p.x[i];
+    grid.for_each_near(xi, [&](std::uint32_t j) {
+      if (j == i) return;
+      if (p.state[j] == State::active && j < i) return;  // the pair is listed from j's side
+      const double c = p.radius[i] + p.radius[j] + range_ + skin_;
+      if (box.min_image(p.x[j] - xi).squaredNorm() >= c * c) return;
+      auto it = table_.pairs.find(pair_key(i, j));
+      pairs_.push_back({i, j, it == table_.pairs.end() ? nullptr : &it->second});
+    });
+    x_at_build_[i] = xi;
+  }
+}
+
+void ForcePass::build_all(const ParticleStore& p, std::vector<std::uint32_t>& active) {
+  std::sort(active.begin(), active.end());
+  pairs_.clear();
+  for (std::size_t a = 0; a < active.size(); ++a) {
+    for (std::size_t b = a + 1; b < active.size(); ++b) {
+      auto it = table_.pairs.find(pair_key(active[a], active[b]));
+      pairs_.push_back({active[a], active[b], it == table_.pairs.end() ? nullptr : &it->second});
+    }
+    x_at_build_[active[a]] = p.x[active[a]];
+  }
+}
+
+bool ForcePass::stale(const ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box) const {
+  const double lim2 = 0.25 * skin_ * skin_;
+  for (std::uint32_t i : active)
+    if (box.min_image(p.x[i] - x_at_build_[i]).squaredNorm() > lim2) return true;
+  return false;
+}
+
+ForceEvents ForcePass::evaluate(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
+                                const PassStep& s, EnergyLedger& ledger, const ExternalLoads* loads,
+                                ContactProbe* probe) {
+  ForceEvents ev;
+  const double dt = s.dt, wake_force = s.wake_force, time = s.time;
+  const std::int64_t step = s.step;
+  if (probe) probe->entries.clear();
+  const double half_dt = 0.5 * dt;
+  const bool energy_on = ledger.on();
+  for (std::uint32_t i : active) {
+    kick_ahead_[i] = p.f[i] * (half_dt * p.inv_mass[i]);  // the last forces (a sleeping j does not move: zero below)
+    if (loads) {
+      p.f[i] = loads->force[i];
+      p.t[i] = loads->torque[i];
+    } else {
+      p.f[i] = p.mass[i] * s.gravity;
+      p.t[i] = Vec3::Zero();
+    }
+    count_[i] = 0;
+    ledger.clear(i);
+  }
+  std::visit(
+      [&](const auto& law) {
+        for (PairEntry& e : pairs_) {
+          const std::uint32_t i = e.i, j = e.j;
+          ++ev.pair_checks;
+          const Vec3 d = box.min_image(p.x[j] - p.x[i]);
+          const double dist2 = d.squaredNorm();
+          const double touch = p.radius[i] + p.radius[j];
+          if (!e.rec && dist2 >= touch * touch) continue;  // apart and no neck: nothing to evaluate
+          const double dist = std::sqrt(dist2);
+          const bool j_active = p.state[j] == State::active;
+          contact::Kinematics k =
+              contact::sphere_sphere(d, dist, p.v[i], p.v[j], p.w[i], p.w[j], p.radius[i], p.radius[j]);
+          contact::add_predicted_rate(k, kick_ahead_[i], j_active ? kick_ahead_[j] : Vec3::Zero());
+          if (k.delta > max_overlap_)
+            // What tells a missed contact (no record: the pair was not evaluated while it closed) from a collision
+            // too fast for the model (a record, and an approach rate of tens of m/s): both are in the message.
+            throw NumericalError("overlap " + check::format_value(k.delta / p.radius[i]) +
+                                 " r_p between particles " + std::to_string(i) + " and " + std::to_string(j) +
+                                 " at t = " + check::format_value(time) + " s (step " + std::to_string(step) +
+                                 "; approach rate " + check::format_value(k.delta_rate) + " m/s, " +
+                                 (e.rec ? "in contact before this step" : "not in contact before this step") +
+                                 ", j " + (j_active ? "active" : "asleep") + "): the run blew up or dt is too large");
+          const bool mirrored = i > j;  // listed from its larger index: the table's history is seen from j
+          auto as_seen = [mirrored](const contact::ContactHistory& hh) {
+            return mirrored ? contact::seen_from_other_side(hh) : hh;
+          };
+          contact::ContactHistory h = e.rec ? as_seen(e.rec->history) : contact::ContactHistory{};
+          const contact::ContactForces cf = law.evaluate(pp_, k, h, dt);
+          ++ev.evaluations;
+          if (probe) probe->entries.push_back({i, static_cast<std::int64_t>(j), k, cf});
+          if (!cf.in_contact) {
+            if (e.rec) {  // broken
+              if (energy_on) ledger.book_break(law.break_loss(pp_, k, as_seen(e.rec->history), dt));
+              table_.pairs.erase(pair_key(i, j));
+              e.rec = nullptr;
+              ev.disturbed.push_back(i);
+              if (j_active) ev.disturbed.push_back(j); else ev.wake.push_back({j, WakeCause::broken});
+            }
+            continue;
+          }
+          if (!e.rec) e.rec = &table_.pairs[pair_key(i, j)];
+          if (energy_on) ledger.book_limits(law, pp_, k, as_seen(e.rec->history), h, cf, dt);  // (before it is overwritten)
+          e.rec->history = as_seen(h);
+          ++count_[i];
+          p.f[i] += cf.force_i;
+          p.t[i] += cf.torque_i;
+          if (energy_on) {
+            // Dashpot parts, assembled as in the composite: force -F_nd·n + F_sd on i (j: the opposite), torques
+            // l·n × F_sd on both, the rolling and twisting couples +M on i and -M on j. A sleeping j does not move.
+            const Vec3 fn = -cf.normal_damping_force * k.n;
+            const Vec3 nxFs = k.n.cross(cf.sliding_damping_force);
+            const Vec3 mt = cf.twisting_damping_moment * k.n;
+            DampingLoad& di = ledger.load(i);
+            di.normal_force += fn;
+            di.sliding_force += cf.sliding_damping_force;
+            di.sliding_torque += k.lever_i * nxFs;
+            di.rolling_torque += cf.rolling_damping_torque;
+            di.twisting_torque += mt;
+            if (j_active) {
+              DampingLoad& dj = ledger.load(j);
+              dj.normal_force -= fn;
+              dj.sliding_force -= cf.sliding_damping_force;
+              dj.sliding_torque += k.lever_j * nxFs;
+              dj.rolling_torque -= cf.rolling_damping_torque;
+              dj.twisting_torque -= mt;
+            }
+          }
+          if (j_active) {
+            ++count_[j];
+            p.f[j] -= cf.force_i;
+            p.t[j] += cf.torque_j;
+            if (cf.made) {
+              ev.disturbed.push_back(i);
+              ev.disturbed.push_back(j);
+            }
+          } else if (cf.made) {
+            ev.disturbed.push_back(i);
+            ev.wake.push_back({j, WakeCause::made});
+          } else if (e.rec->ref_epoch != p.sleep_epoch[j]) {
+            // The reference force of the wake rule: the force when the partner fell asleep (taken at the first
+            // evaluation after it did).
+            e.rec->ref_epoch = p.sleep_epoch[j];
+            e.rec->force_ref = cf.force_i;
+          } else if ((cf.force_i - e.rec->force_ref).squaredNorm() > wake_force * wake_force) {
+            ev.wake.push_back({j, WakeCause::force});
+          }
+        }
+        if (!floor_) return;
+        const Vec3 up = Vec3::UnitZ();
+        for (std::uint32_t i : active) {
+          ContactRecord& rec = table_.floor[i];
+          const double r = p.radius[i];
+          if (!rec.history.in_contact && p.x[i].z() >= r) continue;
+          contact::Kinematics k = contact::sphere_plane(p.x[i].z(), up, p.v[i], p.w[i], r);
+          contact::add_predicted_rate(k, kick_ahead_[i], Vec3::Zero());
+          if (k.delta > max_overlap_)
+            throw NumericalError("overlap " + check::format_value(k.delta / r) + " r_p between particle " +
+                                 std::to_string(i) + " and the floor at t = " + check::format_value(time) +
+                                 " s: the run blew up or dt is too large");
+          const bool was = rec.history.in_contact;
+          const contact::ContactHistory before = energy_on ? rec.history : contact::ContactHistory{};
+          const contact::ContactForces cf = law.evaluate(pw_, k, rec.history, dt);
+          ++ev.evaluations;
+          if (probe) probe->entries.push_back({i, -1, k, cf});
+          if (cf.in_contact != was) ev.disturbed.push_back(i);
+          if (!cf.in_contact) {
+            if (was && energy_on) ledger.book_break(law.break_loss(pw_, k, before, dt));
+            continue;
+          }
+          ++count_[i];
+          p.f[i] += cf.force_i;
+          p.t[i] += cf.torque_i;
+          if (energy_on) {
+            ledger.book_limits(law, pw_, k, before, rec.history, cf, dt);
+            DampingLoad& di = ledger.load(i);
+            di.normal_force -= cf.normal_damping_force * k.n;
+            di.sliding_force += cf.sliding_damping_force;
+            di.sliding_torque += k.lever_i * k.n.cross(cf.sliding_damping_force);
+            di.rolling_torque += cf.rolling_damping_torque;
+            di.twisting_torque += cf.twisting_damping_moment * k.n;
+          }
+        }
+      },
+      law_);
+  return ev;
+}
+
+std::vector<std::uint64_t> ForcePass::sorted_pair_keys() const {
+  std::vector<std::uint64_t> keys;
+  keys.reserve(table_.pairs.size());
+  for (const auto& [key, rec] : table_.pairs) keys.push_back(key);
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+std::vector<OutputContact> ForcePass::contacts(const ParticleStore& p, const PeriodicBox& box) const {
+  std::vector<OutputContact> out;
+  const std::vector<std::uint64_t> keys = sorted_pair_keys();
+  std::visit(
+      [&](const auto& law) {
+        for (std::uint32_t i = 0; floor_ && i < p.size(); ++i) {
+          const ContactRecord& rec = table_.floor[i];
+          if (!rec.history.in_contact) continue;
+          const auto k = contact::sphere_plane(p.x[i].z(), Vec3::UnitZ(), p.v[i], p.w[i], p.radius[i]);
+          contact::ContactHistory h = rec.history;
+          const auto cf = law.evaluate(pw_, k, h, 0.0);
+          out.push_back({i, -1, k.n, cf.normal_force, cf.elastic_normal_force, cf.tangential_force, k.delta,
+                         cf.contact_radius});
+        }
+        for (std::uint64_t key : keys) {
+          const auto i = static_cast<std::uint32_t>(key >> 32), j = static_cast<std::uint32_t>(key & 0xffffffffu);
+          const Vec3 d = box.min_image(p.x[j] - p.x[i]);
+          const double dist = d.norm();
+          const auto k = contact::sphere_sphere(d, dist, p.v[i], p.v[j], p.w[i], p.w[j], p.radius[i], p.radius[j]);
+          contact::ContactHistory h = table_.pairs.at(key).history;
+          const auto cf = law.evaluate(pp_, k, h, 0.0);
+          if (!cf.in_contact) continue;
+          out.push_back({i, j, k.n, cf.normal_force, cf.elastic_normal_force, cf.tangential_force, k.delta,
+                         cf.contact_radius});
+        }
+      },
+      law_);
+  std::sort(out.begin(), out.end(), [](const OutputContact& a, const OutputContact& b) {
+    return std::tie(a.i, a.j) < std::tie(b.i, b.j);  // floor (j = -1) first
+  });
+  return out;
+}
+
+contact::ContactEnergy ForcePass::stored_energy(const ParticleStore& p, const PeriodicBox& box) const {
+  contact::ContactEnergy s;
+  auto add = [&](const contact::ContactEnergy& e) {
+    s.normal += e.normal;
+    s.sliding += e.sliding;
+    s.rolling += e.rolling;
+    s.twisting += e.twisting;
+  };
+  const std::vector<std::uint64_t> keys = sorted_pair_keys();  // canonical order: the same sums after a resume
+  std::visit(
+      [&](const auto& law) {
+        for (std::uint32_t i = 0; floor_ && i < p.size(); ++i) {
+          const auto& h = table_.floor[i].history;
+          if (h.in_contact) add(law.stored_energy(pw_, p.radius[i] - p.x[i].z(), h));
+        }
+        for (std::uint64_t key : keys) {
+          const auto i = static_cast<std::uint32_t>(key >> 32), j = static_cast<std::uint32_t>(key & 0xffffffffu);
+          const double dist = box.min_image(p.x[j] - p.x[i]).norm();
+          add(law.stored_energy(pp_, p.radius[i] + p.radius[j] - dist, table_.pairs.at(key).history));
+        }
+      },
+      law_);
+  return s;
+}
+
+void ForcePass::tear_overstretched(const ParticleStore& p, const PeriodicBox& box) {
+  std::visit(
+      [&](const auto& law) {
+        const double pair_range = law.range(pp_), floor_range = law.range(pw_);
+        std::erase_if(table_.pairs, [&](const auto& kv) {
+          const auto i = static_cast<std::uint32_t>(kv.first >> 32);
+          const auto j = static_cast<std::uint32_t>(kv.first & 0xffffffffu);
+          return box.min_image(p.x[j] - p.x[i]).norm() - p.radius[i] - p.radius[j] > pair_range;
+        });
+        for (std::uint32_t i = 0; floor_ && i < p.size(); ++i)
+          if (p.x[i].z() - p.radius[i] > floor_range) table_.floor[i] = ContactRecord{};
+      },
+      law_);
+  pairs_.clear();
+}
+
+}  // namespace adem::core

@@ -1,0 +1,146 @@
+#pragma once
+// The force pass: the pair list, the contact table, one evaluation of the contact law on every listed pair and on
+// the floor contacts, and the energy ledger's share of it. It takes the particles and the box and returns what
+// the evaluation changed (ForceEvents): the contacts made and broken, and the sleepers whose contact forces moved.
+// What to do about those (restart a quiet time, wake a sleeper) is the sleep policy's business (sleep.hpp).
+//
+// Per step (velocity Verlet, integrator.hpp), for the active particles:
+//   F_i = m_i g (or the particle's external load) + Σ_contacts F_contact,   T_i = Σ_contacts T_contact,
+// with every contact evaluated once, from the pair list. A pair of two active particles is listed from its smaller
+// index; a pair with a sleeping partner from the active one. Sleeping particles receive no force (they do not
+// move) and contacts between two sleepers are not evaluated. The contact table keeps each pair's history as seen
+// from its smaller index; a pair listed from its larger index (an active particle over a sleeping one with a
+// smaller index) sees the history from the other side (contact::seen_from_other_side).
+//
+// The normal dashpot sees the end-of-step rate predicted with the last forces (contact/kinematics.hpp): the
+// pass keeps F·dt/(2m) of the previous evaluation for that.
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "dem/contact/model.hpp"
+#include "dem/core/box.hpp"
+#include "dem/core/cell_grid.hpp"
+#include "dem/core/contact_table.hpp"
+#include "dem/core/energy.hpp"
+#include "dem/core/particles.hpp"
+
+namespace adem::core {
+
+// Why a sleeper must wake; the order decides which cause is counted when several came at once.
+enum class WakeCause : std::uint8_t { made, broken, force };
+
+struct PairEntry {
+  std::uint32_t i, j;
+  ContactRecord* rec;  // null: not in contact (no history)
+};
+
+struct ForceEvents {
+  // Active particles whose contacts were made or broken in this pass (their quiet time restarts).
+  std::vector<std::uint32_t> disturbed;
+  // Sleepers a contact on which was made or broke, or whose contact force changed by more than the wake force.
+  std::vector<std::pair<std::uint32_t, WakeCause>> wake;
+  std::int64_t pair_checks = 0;  // list entries visited
+  std::int64_t evaluations = 0;  // contact-law evaluations (pairs and floor)
+};
+
+// Every contact evaluated by a pass, with its kinematics and forces (a test bed's view of the pass; off in the
+// deposition).
+struct ContactProbe {
+  struct Entry {
+    std::uint32_t i = 0;
+    std::int64_t j = -1;  // -1: the floor
+    contact::Kinematics k;
+    contact::ContactForces forces;
+  };
+  std::vector<Entry> entries;
+};
+
+// One contact of the final packing (ForcePass::contacts).
+struct OutputContact {
+  std::int64_t i = 0, j = 0;  // j = -1: the floor
+  Vec3 normal = Vec3::Zero(); // unit normal from i to j
+  double normal_force = 0.0;  // F_n [N], positive = repulsive
+  double elastic_normal_force = 0.0;
+  Vec3 tangential_force = Vec3::Zero();  // on i
+  double overlap = 0.0;
+  double contact_radius = 0.0;
+};
+
+// External loads per particle (the two-body bed); without them every particle carries its weight m·g.
+struct ExternalLoads {
+  std::vector<Vec3> force, torque;
+};
+
+// The moment and the rules of one evaluation.
+struct PassStep {
+  double dt = 0.0;                // [s]; 0 evaluates without advancing the springs
+  Vec3 gravity = Vec3::Zero();    // g [m/s²]: the load m·g of every particle without external loads
+  double wake_force = std::numeric_limits<double>::infinity();  // [N] (ForceEvents::wake)
+  double time = 0.0;              // [s] and
+  std::int64_t step = 0;          // the step count, named in a blow-up's message
+};
+
+class ForcePass {
+ public:
+  // pp: the particle–particle pair constants; pw: the particle–floor ones (no floor without them). skin [m]: the
+  // neighbour-list margin; max_overlap [m]: the blow-up guard (an overlap beyond it stops the run).
+  ForcePass(contact::AnyContactLaw law, const contact::PairConstants& pp,
+            const std::optional<contact::PairConstants>& pw, double skin, double max_overlap, std::size_t particles);
+
+  const contact::AnyContactLaw& law() const { return law_; }
+  const contact::PairConstants& pair_constants() const { return pp_; }
+  const contact::PairConstants& floor_constants() const { return pw_; }
+  bool has_floor() const { return floor_; }
+  // How far beyond touching a contact can exist (the JKR neck, δ_C; 0 for Hertz), over pairs and the floor [m].
+  double range() const { return range_; }
+  double skin() const { return skin_; }
+
+  // The pair list: every pair within r_i + r_j + range + skin of an active particle (active is sorted first), from
+  // the grid, into which the active particles are re-binned; records each active particle's position.
+  void build(const ParticleStore& p, std::vector<std::uint32_t>& active, CellGrid& grid, const PeriodicBox& box);
+  // Every pair of active particles, whatever their distance (beds of a few particles; no grid).
+  void build_all(const ParticleStore& p, std::vector<std::uint32_t>& active);
+  // An active particle moved by more than half the skin since the list was built.
+  bool stale(const ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box) const;
+  const std::vector<PairEntry>& pairs() const { return pairs_; }
+
+  // One evaluation: sets F and T of every active particle (load + contacts), updates the contact table and the
+  // ledger (when on). Throws NumericalError when an overlap passes max_overlap.
+  ForceEvents evaluate(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
+                       const PassStep& s, EnergyLedger& ledger, const ExternalLoads* loads = nullptr,
+                       ContactProbe* probe = nullptr);
+  // Contacts of particle i (pairs and floor) in the last evaluation.
+  std::uint32_t contacts_of(std::uint32_t i) const { return count_[i]; }
+
+  ContactTable& table() { return table_; }
+  const ContactTable& table() const { return table_; }
+  // The pair keys of the table in ascending order: the hash table's iteration order is not canonical, and sums,
+  // outputs and checkpoints must not depend on it.
+  std::vector<std::uint64_t> sorted_pair_keys() const;
+
+  // Every contact of the packing (pairs in contact or in a JKR neck, floor contacts), evaluated now with dt = 0,
+  // in a canonical order (i ascending, then j; floor first).
+  std::vector<OutputContact> contacts(const ParticleStore& p, const PeriodicBox& box) const;
+  // The energy the contacts hold now (contact::ContactLaw::stored_energy), summed in the canonical order.
+  contact::ContactEnergy stored_energy(const ParticleStore& p, const PeriodicBox& box) const;
+  // Drops the contacts stretched beyond their range (a particle moved by hand: perturbations).
+  void tear_overstretched(const ParticleStore& p, const PeriodicBox& box);
+  // Forgets the list and the last forces (the particles were replaced: a checkpoint was loaded).
+  void reset(std::size_t particles);
+
+ private:
+  contact::AnyContactLaw law_;
+  contact::PairConstants pp_, pw_;
+  bool floor_ = false;
+  double range_ = 0.0, skin_ = 0.0, max_overlap_ = std::numeric_limits<double>::infinity();
+  ContactTable table_;
+  std::vector<PairEntry> pairs_;
+  std::vector<std::uint32_t> count_;  // contacts of each active particle in the last evaluation
+  std::vector<Vec3> kick_ahead_;      // F·dt/(2m) of the last forces: the dashpots' end-of-step velocity
+  std::vector<Vec3> x_at_build_;      // each active particle's position when the list was built
+};
+
+}  // namespace adem::core
