@@ -14,6 +14,7 @@
 #include "dem/common/check.hpp"
 #include "dem/common/error.hpp"
 #include "dem/io/h5.hpp"
+#include "dem/io/packing_schema.hpp"
 
 namespace adem::analysis {
 
@@ -21,6 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using check::format_value;
+namespace schema = io::packing_schema;
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
@@ -454,34 +456,34 @@ LoadedPacking read_h5(const fs::path& path, const ReadOptions& o) {
   const std::string file = path.string();
   try {
     io::H5Reader r(path);
-    if (r.has_attribute("/", "format")) {
-      const std::string f = r.attribute_string("/", "format");
+    if (r.has_attribute("/", schema::attr::format)) {
+      const std::string f = r.attribute_string("/", schema::attr::format);
       if (f.rfind("adem-packing-", 0) != 0)
-        throw InputError("", file + ": format attribute is '" + f + "', expected adem-packing-1");
+        throw InputError("", file + ": format attribute is '" + f + "', expected " + std::string(schema::format_name));
     }
-    for (const char* ds : {"/particles/position", "/particles/radius"})
+    for (const char* ds : {schema::position, schema::radius})
       if (!r.exists(ds)) throw InputError("", file + ": missing dataset " + std::string(ds));
-    const auto pd = r.dims("/particles/position");
+    const auto pd = r.dims(schema::position);
     if (pd.size() != 2 || pd[1] != 3) throw InputError("", file + ": /particles/position must be N×3");
     const std::size_t n = pd[0];
-    const auto rd = r.dims("/particles/radius");
+    const auto rd = r.dims(schema::radius);
     if (rd.size() != 1 || rd[0] != n)
       throw InputError("", file + ": /particles/radius must have N = " + std::to_string(n) + " entries");
-    const auto x = r.read_doubles("/particles/position");
-    const auto rad = r.read_doubles("/particles/radius");
+    const auto x = r.read_doubles(schema::position);
+    const auto rad = r.read_doubles(schema::radius);
     for (std::size_t k = 0; k < n; ++k) p.position.emplace_back(x[3 * k], x[3 * k + 1], x[3 * k + 2]);
     p.radius = rad;
-    const bool have_box = r.has_attribute("/", "box_length_x") && r.has_attribute("/", "box_length_y");
+    const bool have_box = r.has_attribute("/", schema::attr::box_length_x) && r.has_attribute("/", schema::attr::box_length_y);
     if (have_box) {
-      p.box_x = r.attribute_double("/", "box_length_x");
-      p.box_y = r.attribute_double("/", "box_length_y");
+      p.box_x = r.attribute_double("/", schema::attr::box_length_x);
+      p.box_y = r.attribute_double("/", schema::attr::box_length_y);
     }
     require_box(p, have_box, path, o, "the box_length_x/y attributes");
-    if (r.has_attribute("/", "periodic_x")) p.periodic_x = r.attribute_int("/", "periodic_x") != 0;
-    if (r.has_attribute("/", "periodic_y")) p.periodic_y = r.attribute_int("/", "periodic_y") != 0;
+    if (r.has_attribute("/", schema::attr::periodic_x)) p.periodic_x = r.attribute_int("/", schema::attr::periodic_x) != 0;
+    if (r.has_attribute("/", schema::attr::periodic_y)) p.periodic_y = r.attribute_int("/", schema::attr::periodic_y) != 0;
 
-    if (r.exists("/contacts/pairs")) {
-      const auto cd = r.dims("/contacts/pairs");
+    if (r.exists(schema::pairs)) {
+      const auto cd = r.dims(schema::pairs);
       if (cd.size() != 2 || cd[1] != 2) throw InputError("", file + ": /contacts/pairs must be M×2");
       const std::size_t m = cd[0];
       auto need = [&](const std::string& ds, std::size_t cols) {
@@ -491,11 +493,11 @@ LoadedPacking read_h5(const fs::path& path, const ReadOptions& o) {
         if (!ok) throw InputError("", file + ": " + ds + " must have M = " + std::to_string(m) + " rows");
         return r.read_doubles(ds);
       };
-      const auto pairs = r.read_ints("/contacts/pairs");
-      const auto fn = need("/contacts/normal_force", 1);
-      const auto ft = need("/contacts/tangential_force", 3);
-      const auto ov = need("/contacts/overlap", 1);
-      const auto cr = need("/contacts/contact_radius", 1);
+      const auto pairs = r.read_ints(schema::pairs);
+      const auto fn = need(schema::normal_force, 1);
+      const auto ft = need(schema::tangential_force, 3);
+      const auto ov = need(schema::overlap, 1);
+      const auto cr = need(schema::contact_radius, 1);
       std::vector<Contact> contacts(m);
       for (std::size_t k = 0; k < m; ++k) {
         Contact& c = contacts[k];
@@ -508,8 +510,8 @@ LoadedPacking read_h5(const fs::path& path, const ReadOptions& o) {
       }
       p.contacts = std::move(contacts);
     }
-    if (r.has_attribute("/", "config")) {
-      const auto cfg = nlohmann::json::parse(r.attribute_string("/", "config"), nullptr, false);
+    if (r.has_attribute("/", schema::attr::config)) {
+      const auto cfg = nlohmann::json::parse(r.attribute_string("/", schema::attr::config), nullptr, false);
       if (!cfg.is_discarded()) out.adhesion_parameter = adhesion_from_parameters(cfg);
     }
   } catch (const InputError&) {

@@ -5,4 +5,4 @@ add_library(adem_equilibrium
   diagram.cpp
   dynamics.cpp
 )
-target_link_libraries(adem_equilibrium PUBLIC adem_dem adem_options NLopt::nlopt_cxx PRIVATE adem_warnings)
+target_link_libraries(adem_equilibrium PUBLIC adem_twobody adem_io adem_options NLopt::nlopt_cxx PRIVATE adem_warnings)

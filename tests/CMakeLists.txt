@@ -21,3 +21,7 @@ foreach(sub contact twobody core scene io equilibrium analysis validation cli be
     add_subdirectory(${sub})
   endif()
 endforeach()
+
+# The layers (README, "Architecture"): no upward include, no cycle between folders.
+add_test(NAME layers COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers PROPERTIES LABELS regression)

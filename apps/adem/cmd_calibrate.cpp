@@ -18,7 +18,7 @@
 #include "dem/common/error.hpp"
 #include "dem/contact/material.hpp"
 #include "dem/io/atomic_file.hpp"
-#include "dem/io/packing_writer.hpp"
+#include "dem/scene/packing_file.hpp"
 #include "dem/scene/deposition.hpp"
 #include "validation/sweep.hpp"
 #include "deposit_summary.hpp"
@@ -266,7 +266,7 @@ void run_calibrate(const CalibrateOptions& o) {
           const fs::path dir = fs::path(o.out) / "verify" / (std::string(pc.label) + "-seed" + std::to_string(seed));
           fs::create_directories(dir);
           io::write_text_atomically(dir / "case.toml", scene::to_toml(cfg));
-          io::write_packing(dir / "packing.h5", dep, {ADEM_VERSION, ADEM_GIT_REVISION});
+          scene::write_packing(dir / "packing.h5", dep, {ADEM_VERSION, ADEM_GIT_REVISION});
           io::write_text_atomically(dir / "summary.json", s.dump(2) + "\n");
         }
         const double phi = s.value("volume_fraction", 0.0), z = s.value("coordination_number", 0.0);

@@ -13,7 +13,7 @@
 #include "commands.hpp"
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
-#include "dem/io/packing_writer.hpp"
+#include "dem/scene/packing_file.hpp"
 #include "dem/scene/deposition.hpp"
 #include "deposit_summary.hpp"
 
@@ -112,7 +112,7 @@ void run_deposit(const DepositOptions& o) {
   if (tty) std::fprintf(stderr, "\r%*s\r", 100, "");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
-  io::write_packing(dir / "packing.h5", dep, {ADEM_VERSION, ADEM_GIT_REVISION});
+  scene::write_packing(dir / "packing.h5", dep, {ADEM_VERSION, ADEM_GIT_REVISION});
   const nlohmann::json summary = deposit_summary(dep, wall, {ADEM_VERSION, ADEM_GIT_REVISION});
   io::write_text_atomically(dir / "summary.json", summary.dump(2) + "\n");
   std::error_code ec;

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "dem/io/packing_writer.hpp"
+#include "dem/io/provenance.hpp"
 #include "dem/scene/deposition.hpp"
 
 namespace adem::cli {

@@ -49,12 +49,14 @@ void ForcePass::build(const ParticleStore& p, std::vector<std::uint32_t>& active
 void ForcePass::build_all(const ParticleStore& p, std::vector<std::uint32_t>& active) {
   std::sort(active.begin(), active.end());
   pairs_.clear();
-  for (std::size_t a = 0; a < active.size(); ++a) {
-    for (std::size_t b = a + 1; b < active.size(); ++b) {
-      auto it = table_.pairs.find(pair_key(active[a], active[b]));
-      pairs_.push_back({active[a], active[b], it == table_.pairs.end() ? nullptr : &it->second});
+  for (std::uint32_t i : active) {
+    for (std::uint32_t j = 0; j < p.size(); ++j) {
+      if (j == i || (p.state[j] != State::active && p.state[j] != State::sleeping)) continue;
+      if (p.state[j] == State::active && j < i) continue;  // the pair is listed from j's side
+      auto it = table_.pairs.find(pair_key(i, j));
+      pairs_.push_back({i, j, it == table_.pairs.end() ? nullptr : &it->second});
     }
-    x_at_build_[active[a]] = p.x[active[a]];
+    x_at_build_[i] = p.x[i];
   }
 }
 
@@ -156,7 +158,11 @@ ForceEvents ForcePass::evaluate(ParticleStore& p, const std::vector<std::uint32_
           }
           if (j_active) {
             ++count_[j];
+#ifdef ADEM_FAULT_HALF_REACTION  // a deliberately broken pass (tests/twobody: the fault-injection test must fail)
+            p.f[j] -= 0.5 * cf.force_i;
+#else
             p.f[j] -= cf.force_i;
+#endif
             p.t[j] += cf.torque_j;
             if (cf.made) {
               ev.disturbed.push_back(i);

@@ -101,7 +101,8 @@ class ForcePass {
   // The pair list: every pair within r_i + r_j + range + skin of an active particle (active is sorted first), from
   // the grid, into which the active particles are re-binned; records each active particle's position.
   void build(const ParticleStore& p, std::vector<std::uint32_t>& active, CellGrid& grid, const PeriodicBox& box);
-  // Every pair of active particles, whatever their distance (beds of a few particles; no grid).
+  // Every pair of an active particle with an active or sleeping one, whatever their distance, by the same rule
+  // (beds of a few particles; no grid).
   void build_all(const ParticleStore& p, std::vector<std::uint32_t>& active);
   // An active particle moved by more than half the skin since the list was built.
   bool stale(const ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box) const;

@@ -1,16 +1,24 @@
 #pragma once
-// Two bodies — two spheres, or a sphere and the fixed plane z = 0 — integrated with velocity Verlet through the
-// same contact composite as the deposition engine. The test bed of the contact laws: collisions, pull-off,
-// threshold and equilibrium checks (dem/twobody/experiments.hpp, validation/).
+// Two bodies — two spheres, or a sphere and the fixed plane z = 0 — run by the deposition engine's own force pass
+// and integrator (dem/core/force_pass.hpp, dem/core/integrator.hpp): the test bed of the contact laws and of that
+// production code. Collisions, pull-off, threshold and equilibrium checks (dem/twobody/experiments.hpp,
+// validation/) exercise the pair loop, its contact table, the history seen from either side and the kicks that
+// make the packings.
 //
-// Step (velocity Verlet, forces evaluated with the half-step velocities as in LAMMPS's nve/sphere, except the
-// normal dashpot, which sees the end-of-step rate predicted with the last forces: contact/kinematics.hpp):
-//   v ← v + (F/m)·dt/2,  Ω ← Ω + (T/I)·dt/2,  x ← x + v·dt,  F, T ← contact(x, v, Ω; v + (F/m)·dt/2) + external,
+// Step (velocity Verlet; the normal dashpot sees the end-of-step rate predicted with the last forces:
+// contact/kinematics.hpp):
+//   v ← v + (F/m)·dt/2,  Ω ← Ω + (T/I)·dt/2,  x ← x + v·dt,  F, T ← force pass + external,
 //   v ← v + (F/m)·dt/2,  Ω ← Ω + (T/I)·dt/2.
-// A body can be fixed (no forces act on it; it drifts with its own, prescribed velocity: kinematic driving),
-// or have its translation or rotation locked.
+// A body can be fixed (no forces act on it; it drifts with its own, prescribed velocity: kinematic driving), or
+// have its rotation locked. A fixed body at rest is, to the force pass, a sleeper: the pair is then evaluated
+// from the other body's side, as the deposition evaluates an active particle on a sleeping one; with
+// `partner_first` that sleeper has the smaller index, and the pair is listed from its larger index (the history
+// seen from the other side, contact::seen_from_other_side).
 #include "dem/common/vec3.hpp"
 #include "dem/contact/model.hpp"
+#include "dem/core/energy.hpp"
+#include "dem/core/force_pass.hpp"
+#include "dem/core/particles.hpp"
 
 namespace adem::twobody {
 
@@ -24,7 +32,6 @@ struct Body {
   Vec3 force_ext = Vec3::Zero();   // constant external force [N]
   Vec3 torque_ext = Vec3::Zero();  // constant external torque [N·m]
   bool fixed = false;
-  bool lock_translation = false;
   bool lock_rotation = false;
 };
 
@@ -32,21 +39,23 @@ Body make_body(const contact::Sphere& s, const Vec3& x, const Vec3& v = Vec3::Ze
 
 class TwoBody {
  public:
-  // Sphere–sphere: pc from contact::make_pair.
-  TwoBody(contact::AnyContactLaw law, const contact::PairConstants& pc, Body i, Body j);
+  // Sphere–sphere: pc from contact::make_pair. partner_first: body j is stored first (see above).
+  TwoBody(contact::AnyContactLaw law, const contact::PairConstants& pc, Body i, Body j, bool partner_first = false);
   // Sphere–plane (plane z = 0, outward normal +z): pc from contact::make_plane_pair.
   TwoBody(contact::AnyContactLaw law, const contact::PairConstants& pc, Body i);
 
   void step(double dt);
 
+  // The bodies; x, v, Ω and the external loads may be changed between steps.
   Body& body_i() { return b_[0]; }
   Body& body_j() { return b_[1]; }
   const Body& body_i() const { return b_[0]; }
   const Body& body_j() const { return b_[1]; }
   bool plane() const { return plane_; }
   double time() const { return t_; }
+  // The contact's forces at the last evaluation, as acting on body i (empty when it was not evaluated: apart).
   const contact::ContactForces& contact() const { return cf_; }
-  const contact::ContactHistory& history() const { return hist_; }
+  contact::ContactHistory history() const;
   const contact::PairConstants& pair() const { return pc_; }
 
   // Current kinematics of the pair (n, δ, rates).
@@ -59,15 +68,24 @@ class TwoBody {
   double stored_normal_energy() const;
 
  private:
-  void evaluate(double dt, double half_dt_ahead = 0.0);
+  std::uint32_t slot(int body) const { return static_cast<std::uint32_t>(partner_first_ ? 1 - body : body); }
+  void load();    // bodies → the store (states, inverse masses, external loads; the forces of the last pass)
+  void unload();  // the store → bodies (x, v, Ω)
+  void evaluate(double dt);
 
   contact::AnyContactLaw law_;
   contact::PairConstants pc_;
   Body b_[2];
-  bool plane_ = false;
-  contact::ContactHistory hist_;
+  bool plane_ = false, partner_first_ = false;
+  core::ParticleStore p_;
+  core::ForcePass pass_;
+  core::EnergyLedger ledger_;  // off
+  core::ExternalLoads loads_;
+  core::ContactProbe probe_;
+  std::vector<std::uint32_t> active_;
   contact::ContactForces cf_;
   double t_ = 0.0;
+  std::int64_t steps_ = 0;
 };
 
 }  // namespace adem::twobody

@@ -9,11 +9,13 @@
 
 #include "analysis/packing.hpp"
 #include "dem/io/h5.hpp"
+#include "dem/io/packing_schema.hpp"
 
 namespace fixtures {
 
 using adem::Vec3;
 using adem::analysis::Packing;
+namespace schema = adem::io::packing_schema;
 
 // Simple cubic, lattice constant d = 2r, nx × ny columns, nz layers on the floor (layer k at z = r + k d).
 inline Packing simple_cubic(int nx, int ny, int nz, double r) {
@@ -75,10 +77,10 @@ inline void write_packing_h5(const std::filesystem::path& path, const Packing& p
   const std::size_t n = p.size();
   std::vector<double> x, v(3 * n, 0.0);
   for (const auto& q : p.position) x.insert(x.end(), {q.x(), q.y(), q.z()});
-  w.dataset("/particles/position", x, {n, 3});
-  w.dataset("/particles/velocity", v, {n, 3});
-  w.dataset("/particles/angular_velocity", v, {n, 3});
-  w.dataset("/particles/radius", p.radius, {n});
+  w.dataset(schema::position, x, {n, 3});
+  w.dataset(schema::velocity, v, {n, 3});
+  w.dataset(schema::angular_velocity, v, {n, 3});
+  w.dataset(schema::radius, p.radius, {n});
   if (p.contacts) {
     const auto& cs = *p.contacts;
     const std::size_t m = cs.size();
@@ -92,26 +94,26 @@ inline void write_packing_h5(const std::filesystem::path& path, const Packing& p
       cr.push_back(c.contact_radius);
       nrm.insert(nrm.end(), {0.0, 0.0, -1.0});
     }
-    w.dataset("/contacts/pairs", pairs, {m, 2});
-    w.dataset("/contacts/normal_force", fn, {m});
-    w.dataset("/contacts/elastic_normal_force", fn, {m});
-    w.dataset("/contacts/tangential_force", ft, {m, 3});
-    w.dataset("/contacts/overlap", ov, {m});
-    w.dataset("/contacts/contact_radius", cr, {m});
-    w.dataset("/contacts/normal", nrm, {m, 3});
+    w.dataset(schema::pairs, pairs, {m, 2});
+    w.dataset(schema::normal_force, fn, {m});
+    w.dataset(schema::elastic_normal_force, fn, {m});
+    w.dataset(schema::tangential_force, ft, {m, 3});
+    w.dataset(schema::overlap, ov, {m});
+    w.dataset(schema::contact_radius, cr, {m});
+    w.dataset(schema::normal, nrm, {m, 3});
   }
-  w.attribute("/", "format", std::string("adem-packing-1"));
-  w.attribute("/", "version", std::string("test"));
-  w.attribute("/", "git_revision", std::string("test"));
-  w.attribute("/", "seed", std::int64_t{1});
-  w.attribute("/", "box_length_x", p.box_x);
-  w.attribute("/", "box_length_y", p.box_y);
-  w.attribute("/", "periodic_x", std::int64_t{p.periodic_x ? 1 : 0});
-  w.attribute("/", "periodic_y", std::int64_t{p.periodic_y ? 1 : 0});
-  w.attribute("/", "floor", std::string("z=0"));
-  w.attribute("/", "model", std::string("jkr"));
-  w.attribute("/", "config", config.dump());
-  w.attribute("/", "normal_force_sign", std::string("positive = repulsive"));
+  w.attribute("/", schema::attr::format, std::string(schema::format_name));
+  w.attribute("/", schema::attr::version, std::string("test"));
+  w.attribute("/", schema::attr::git_revision, std::string("test"));
+  w.attribute("/", schema::attr::seed, std::int64_t{1});
+  w.attribute("/", schema::attr::box_length_x, p.box_x);
+  w.attribute("/", schema::attr::box_length_y, p.box_y);
+  w.attribute("/", schema::attr::periodic_x, std::int64_t{p.periodic_x ? 1 : 0});
+  w.attribute("/", schema::attr::periodic_y, std::int64_t{p.periodic_y ? 1 : 0});
+  w.attribute("/", schema::attr::floor, std::string("z=0"));
+  w.attribute("/", schema::attr::model, std::string("jkr"));
+  w.attribute("/", schema::attr::config, config.dump());
+  w.attribute("/", schema::attr::normal_force_sign, std::string("positive = repulsive"));
   w.commit();
 }
 

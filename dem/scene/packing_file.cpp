@@ -1,12 +1,15 @@
-#include "dem/io/packing_writer.hpp"
+#include "dem/scene/packing_file.hpp"
 
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/h5.hpp"
+#include "dem/io/packing_schema.hpp"
 
-namespace adem::io {
+namespace adem::scene {
+
+namespace schema = io::packing_schema;
 
 namespace {
 
@@ -25,23 +28,23 @@ std::string xdmf(const std::string& h5name, std::size_t n) {
     << "   <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
     << "   <Geometry GeometryType=\"XYZ\">\n"
     << "    <DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5name
-    << ":/particles/position</DataItem>\n   </Geometry>\n";
+    << ":" << schema::position << "</DataItem>\n   </Geometry>\n";
   auto attr = [&](const char* name, const char* path, bool vector) {
     x << "   <Attribute Name=\"" << name << "\" AttributeType=\"" << (vector ? "Vector" : "Scalar")
       << "\" Center=\"Node\">\n    <DataItem Dimensions=\"" << n << (vector ? " 3" : "")
       << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5name << ":" << path << "</DataItem>\n"
       << "   </Attribute>\n";
   };
-  attr("radius", "/particles/radius", false);
-  attr("velocity", "/particles/velocity", true);
-  attr("angular_velocity", "/particles/angular_velocity", true);
+  attr("radius", schema::radius, false);
+  attr("velocity", schema::velocity, true);
+  attr("angular_velocity", schema::angular_velocity, true);
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";
   return x.str();
 }
 
 }  // namespace
 
-void write_packing(const std::filesystem::path& h5, const scene::Deposition& run, const Provenance& prov) {
+void write_packing(const std::filesystem::path& h5, const Deposition& run, const io::Provenance& prov) {
   const auto& p = run.particles();
   // Only released particles that have landed are part of the packing (all of them when the run converged).
   std::vector<std::size_t> index;
@@ -71,38 +74,38 @@ void write_packing(const std::filesystem::path& h5, const scene::Deposition& run
   }
   const std::size_t m = fn.size();
 
-  H5Writer w(h5);
-  w.dataset("/particles/position", flatten(p.x, index), {n, 3});
-  w.dataset("/particles/velocity", flatten(p.v, index), {n, 3});
-  w.dataset("/particles/angular_velocity", flatten(p.w, index), {n, 3});
-  w.dataset("/particles/radius", radius, {n});
-  w.dataset("/contacts/pairs", pairs, {m, 2});
-  w.dataset("/contacts/normal_force", fn, {m});
-  w.dataset("/contacts/elastic_normal_force", fne, {m});
-  w.dataset("/contacts/tangential_force", ft, {m, 3});
-  w.dataset("/contacts/overlap", overlap, {m});
-  w.dataset("/contacts/contact_radius", a, {m});
-  w.dataset("/contacts/normal", normal, {m, 3});
+  io::H5Writer w(h5);
+  w.dataset(schema::position, flatten(p.x, index), {n, 3});
+  w.dataset(schema::velocity, flatten(p.v, index), {n, 3});
+  w.dataset(schema::angular_velocity, flatten(p.w, index), {n, 3});
+  w.dataset(schema::radius, radius, {n});
+  w.dataset(schema::pairs, pairs, {m, 2});
+  w.dataset(schema::normal_force, fn, {m});
+  w.dataset(schema::elastic_normal_force, fne, {m});
+  w.dataset(schema::tangential_force, ft, {m, 3});
+  w.dataset(schema::overlap, overlap, {m});
+  w.dataset(schema::contact_radius, a, {m});
+  w.dataset(schema::normal, normal, {m, 3});
   const auto& cfg = run.config();
-  w.attribute("/", "format", std::string("adem-packing-1"));
-  w.attribute("/", "version", prov.version);
-  w.attribute("/", "git_revision", prov.git_revision);
-  w.attribute("/", "seed", cfg.run.seed);
-  w.attribute("/", "box_length_x", cfg.deposition.box_length);
-  w.attribute("/", "box_length_y", cfg.deposition.box_length);
-  w.attribute("/", "periodic_x", std::int64_t{1});
-  w.attribute("/", "periodic_y", std::int64_t{1});
-  w.attribute("/", "floor", std::string("z=0"));
-  w.attribute("/", "model", cfg.model);
-  w.attribute("/", "config", scene::to_json(cfg).dump());
-  w.attribute("/", "normal_force_sign", std::string("positive = repulsive"));
-  w.attribute("/", "converged", std::int64_t{run.converged() ? 1 : 0});
-  w.attribute("/", "time", run.time());
+  w.attribute("/", schema::attr::format, std::string(schema::format_name));
+  w.attribute("/", schema::attr::version, prov.version);
+  w.attribute("/", schema::attr::git_revision, prov.git_revision);
+  w.attribute("/", schema::attr::seed, cfg.run.seed);
+  w.attribute("/", schema::attr::box_length_x, cfg.deposition.box_length);
+  w.attribute("/", schema::attr::box_length_y, cfg.deposition.box_length);
+  w.attribute("/", schema::attr::periodic_x, std::int64_t{1});
+  w.attribute("/", schema::attr::periodic_y, std::int64_t{1});
+  w.attribute("/", schema::attr::floor, std::string("z=0"));
+  w.attribute("/", schema::attr::model, cfg.model);
+  w.attribute("/", schema::attr::config, to_json(cfg).dump());
+  w.attribute("/", schema::attr::normal_force_sign, std::string("positive = repulsive"));
+  w.attribute("/", schema::attr::converged, std::int64_t{run.converged() ? 1 : 0});
+  w.attribute("/", schema::attr::time, run.time());
   w.commit();
 
   std::filesystem::path xd = h5;
   xd.replace_extension(".xdmf");
-  write_text_atomically(xd, xdmf(h5.filename().string(), n));
+  io::write_text_atomically(xd, xdmf(h5.filename().string(), n));
 }
 
-}  // namespace adem::io
+}  // namespace adem::scene
