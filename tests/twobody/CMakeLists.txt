@@ -2,6 +2,7 @@ adem_test(test_twobody validation adem_dem SOURCES
   test_collision.cpp
   test_pulloff.cpp
   test_threshold.cpp
+  test_bed.cpp
 )
 
 # Fault injection: the collision tests built on a force pass with the reaction on j halved
