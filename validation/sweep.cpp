@@ -108,6 +108,13 @@ fs::path case_dir(const fs::path& out, int index) { return out / "cases" / case_
 
 bool case_finished(const fs::path& out, int index) { return fs::exists(case_dir(out, index) / "summary.json"); }
 
+bool case_at_rest(const fs::path& out, int index) {
+  std::ifstream in(case_dir(out, index) / "summary.json");
+  if (!in) return false;
+  const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+  return !s.is_discarded() && s.value("converged", false);
+}
+
 bool case_finished(const fs::path& out, const SweepCase& c) {
   const fs::path dir = case_dir(out, c.index);
   if (!fs::exists(dir / "summary.json")) return false;

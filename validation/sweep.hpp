@@ -50,6 +50,8 @@ SweepPlan load_plan(const std::filesystem::path& file, bool quick = false);
 std::string case_folder(int index);
 std::filesystem::path case_dir(const std::filesystem::path& out, int index);
 // A case is finished when its summary.json exists (adem deposit writes it atomically, last).
+// The case's summary.json says its packing came to rest (converged); false when it is missing or says otherwise.
+bool case_at_rest(const std::filesystem::path& out, int index);
 bool case_finished(const std::filesystem::path& out, int index);
 // The same, and the case folder ran this case's scene (its case.toml equals the resolved scene); a finished
 // case folder holding a different scene (the plan was edited) is an InputError naming --out.

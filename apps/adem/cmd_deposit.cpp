@@ -11,6 +11,7 @@
 #include "adem_version.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "dem/common/check.hpp"
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
 #include "dem/scene/packing_file.hpp"
@@ -121,7 +122,10 @@ void run_deposit(const DepositOptions& o) {
   if (!converged && o.until > 0.0 && dep.time() > o.until && dep.time() <= cfg.run.max_time)
     std::fprintf(stderr, "adem: note: stopped at --until %g s before the packing came to rest\n", o.until);
   else if (!converged)
-    std::fprintf(stderr, "adem: warning: run.max_time reached before the packing came to rest\n");
+    throw IncompleteRun("run.max_time = " + check::format_value(cfg.run.max_time) + " s reached with " +
+                        std::to_string(dep.released()) + " of " + std::to_string(cfg.deposition.count) +
+                        " particles released, not at rest (" + dir.string() +
+                        " holds the packing so far, converged: false)");
 }
 
 void register_deposit(CLI::App& app) {

@@ -112,6 +112,12 @@ struct Context {
     if (!r.failed.empty())
       throw std::runtime_error("plan " + name + ": " + std::to_string(r.failed.size()) + " case(s) failed (logs in " +
                                dir.string() + "/cases/*/deposit.log)");
+    if (!r.not_at_rest.empty()) {  // results, but not packings: left out of every figure (rows_of)
+      std::string list;
+      for (int i : r.not_at_rest) list += " " + validation::case_folder(i);
+      plan_notes[name].push_back("plan " + name + ": " + std::to_string(r.not_at_rest.size()) +
+                                 " case(s) not at rest at run.max_time, left out of the figures:" + list);
+    }
     if (p.cases.size() == planned) {
       validation::write_summary(p, dir);
     } else {
@@ -140,8 +146,13 @@ struct Context {
   }
 };
 
+// The finished cases that came to rest (a case stopped at run.max_time is not a packing).
 json rows_of(const std::pair<validation::SweepPlan, fs::path>& pr) {
-  return validation::merge_rows(pr.first, pr.second, nullptr);
+  json rows = validation::merge_rows(pr.first, pr.second, nullptr);
+  json out = json::array();
+  for (auto& r : rows)
+    if (r.value("converged", true)) out.push_back(std::move(r));
+  return out;
 }
 
 std::string abs(const fs::path& p) { return fs::absolute(p).string(); }

@@ -103,6 +103,12 @@ void run_sweep(const SweepOptions& o) {
   }
   if (!run.failed.empty())
     throw std::runtime_error(std::to_string(run.failed.size()) + " case(s) failed; rerun the same command to retry them");
+  if (!run.not_at_rest.empty()) {
+    std::string list;
+    for (int i : run.not_at_rest) list += " " + validation::case_folder(i);
+    throw IncompleteRun(std::to_string(run.not_at_rest.size()) + " case(s) not at rest at run.max_time (converged: " +
+                        "false in summary.csv):" + list);
+  }
 }
 
 void register_sweep(CLI::App& app) {

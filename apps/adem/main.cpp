@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   } catch (const adem::NumericalError& e) {
     std::cerr << "adem: numerical failure: " << e.what() << "\n";
     return 3;
+  } catch (const adem::IncompleteRun& e) {
+    std::cerr << "adem: incomplete: " << e.what() << "\n";
+    return adem::exit_incomplete;
   } catch (const std::exception& e) {
     std::cerr << "adem: error: " << e.what() << "\n";
     return 1;

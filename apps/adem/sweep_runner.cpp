@@ -11,6 +11,8 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+
+#include "dem/common/error.hpp"
 #include <optional>
 #include <stdexcept>
 
@@ -123,6 +125,7 @@ CaseRun run_cases(const validation::SweepPlan& plan, const std::vector<const val
   for (const auto* c : cases) {
     if (validation::case_finished(out, *c)) {
       ++r.finished_before;
+      if (!validation::case_at_rest(out, c->index)) r.not_at_rest.push_back(c->index);
     } else {
       todo.push_back(c);
     }
@@ -149,8 +152,10 @@ CaseRun run_cases(const validation::SweepPlan& plan, const std::vector<const val
     const auto* c = it->second;
     running.erase(it);
     ++done;
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && validation::case_finished(out, c->index)) {
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if ((code == 0 || code == exit_incomplete) && validation::case_finished(out, c->index)) {
       report_case(*c, out, prefix, done, static_cast<int>(todo.size()));
+      if (code == exit_incomplete) r.not_at_rest.push_back(c->index);
     } else {
       r.failed.push_back(c->index);
       const fs::path log = validation::case_dir(out, c->index) / "deposit.log";

@@ -20,11 +20,14 @@ Rank launcher_rank();
 struct CaseRun {
   int finished_before = 0;   // skipped: their summary.json existed
   int ran = 0;
-  std::vector<int> failed;   // indices
+  std::vector<int> failed;       // indices: no result (an error, a numerical failure)
+  std::vector<int> not_at_rest;  // indices: a result, but not at rest at run.max_time (adem deposit's exit code 4)
 };
 
 // Runs the given cases (those not finished yet) in `jobs` processes at once, printing one line per case with
-// `prefix`. A failed case is reported (the last line of its log) and the others go on.
+// `prefix`. A failed case is reported (the last line of its log) and the others go on. A case that stopped at its
+// time limit before it came to rest has a result marked converged: false; it is listed in not_at_rest, whether it
+// ran now or before.
 CaseRun run_cases(const validation::SweepPlan& plan, const std::vector<const validation::SweepCase*>& cases,
                   const std::filesystem::path& out, int jobs, const std::string& prefix, bool announce = true);
 

@@ -5,6 +5,8 @@
 //   offending key in the configuration's dotted form ("material.youngs_modulus"); front ends translate the key
 //   to their own spelling (the CLI prints "--youngs-modulus") and print one line.
 // NumericalError: a run that blew up (NaN, runaway energy, excessive overlap); the message is a diagnostic.
+// IncompleteRun: a run that stopped at its time limit before it was done (a deposition not at rest at
+//   run.max_time); its outputs are written and say so (converged: false). The CLI exits with its own code.
 #include <stdexcept>
 #include <string>
 
@@ -26,5 +28,14 @@ class NumericalError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+class IncompleteRun : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The exit codes of the command line (docs/formats.md): 0 done, 1 other error, 2 bad input, 3 numerical failure,
+// 4 incomplete (not at rest at run.max_time; the files are written, marked converged: false).
+inline constexpr int exit_incomplete = 4;
 
 }  // namespace adem

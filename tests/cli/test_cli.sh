@@ -84,6 +84,23 @@ else
   echo "FAIL: good input did not produce the expected files"; fail=$((fail+1))
 fi
 # --help exits 0
+
+# A deposition stopped at run.max_time before it came to rest: exit code 4 (not 0), one line, and its files stay,
+# marked converged: false.
+"$adem" deposit --set deposition.count=50 --set run.max_time=1e-4 --out "$work/incomplete" --quiet \
+  >"$work/stdout" 2>"$work/stderr"
+rc=$?
+if [ "$rc" -eq 4 ] && [ "$(wc -l <"$work/stderr")" -eq 1 ] && grep -q "run.max_time" "$work/stderr" &&
+   grep -q '"converged": false' "$work/incomplete/summary.json" && [ -s "$work/incomplete/packing.h5" ]; then
+  passed=$((passed+1))
+else
+  echo "FAIL: incomplete deposition (rc=$rc)"; cat "$work/stderr"; fail=$((fail+1))
+fi
+# ... and one that came to rest exits 0.
+if "$adem" deposit --set deposition.count=20 --out "$work/complete" --quiet 2>"$work/stderr" &&
+   grep -q '"converged": true' "$work/complete/summary.json"; then passed=$((passed+1)); else
+  echo "FAIL: complete deposition"; cat "$work/stderr"; fail=$((fail+1)); fi
+
 if "$adem" contact collide --help | grep -q -- "--work-of-adhesion"; then passed=$((passed+1)); else
   echo "FAIL: --help"; fail=$((fail+1)); fi
 

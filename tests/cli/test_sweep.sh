@@ -122,5 +122,16 @@ printf '[grid]\n"material.restitution" = [0.5, 1.5]\n' > "$work/bad2.toml"
 if "$adem" sweep --plan "$work/bad2.toml" --out "$work/bad2" > /dev/null 2> "$work/bad2.err"; then ko "e = 1.5 accepted"
 else grep -q "material.restitution" "$work/bad2.err" && [ ! -e "$work/bad2" ] && ok || ko "bad grid value error: $(cat "$work/bad2.err")"; fi
 
+# A case stopped at run.max_time (adem deposit's exit code 4): reported as not at rest, the sweep exits 4, the merged
+# table marks it converged = false; a rerun does not count it as done-and-fine either.
+printf '[plan]\nname = "short"\nseeds = [1]\n[base]\n"deposition.count" = 30\n[[case]]\nlabel = "rest"\n[[case]]\nlabel = "cut"\n"run.max_time" = 1e-4\n' > "$work/short.toml"
+"$adem" sweep --plan "$work/short.toml" --out "$work/short" --jobs 1 > "$work/short.log" 2> "$work/short.err"
+rc=$?
+[ "$rc" = 4 ] && grep -q "NOT at rest" "$work/short.log" && grep -q "1 case(s) not at rest" "$work/short.err" \
+  && grep -q ",false," "$work/short/summary.csv" && grep -q ",true," "$work/short/summary.csv" && ok \
+  || ko "not-at-rest case: rc=$rc $(cat "$work/short.err")"
+"$adem" sweep --plan "$work/short.toml" --out "$work/short" --jobs 1 > /dev/null 2> "$work/short2.err"
+[ "$?" = 4 ] && grep -q "not at rest" "$work/short2.err" && ok || ko "rerun of a not-at-rest case: $(cat "$work/short2.err")"
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
