@@ -68,7 +68,10 @@ double sphere_slab_volume(double z, double r, double lo, double hi) {
 }
 
 double slab_volume_fraction(const Packing& p, double lo_frac, double hi_frac) {
-  const Slab s = slab_bounds(p, lo_frac, hi_frac);
+  return volume_fraction(p, slab_bounds(p, lo_frac, hi_frac));
+}
+
+double volume_fraction(const Packing& p, const Slab& s) {
   double v = 0.0;
   for (std::size_t k = 0; k < p.size(); ++k) v += sphere_slab_volume(p.position[k].z(), p.radius[k], s.lo, s.hi);
   return v / (p.box_x * p.box_y * s.thickness());
@@ -88,6 +91,27 @@ std::vector<std::pair<std::size_t, std::size_t>> geometric_contacts(const Packin
     if (r2 < touch * touch) out.emplace_back(i, j);
   });
   return out;
+}
+
+std::vector<int> geometric_coordination_numbers(const Packing& p, double tolerance) {
+  std::vector<int> z(p.size(), 0);
+  for (const auto& [i, j] : geometric_contacts(p, tolerance)) {
+    ++z[i];
+    ++z[j];
+  }
+  return z;
+}
+
+SlabMean slab_mean(const Packing& p, const std::vector<int>& per_particle, const Slab& s) {
+  SlabMean m;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    if (s.contains(p.position[k].z())) {
+      sum += per_particle[k];
+      ++m.particles;
+    }
+  if (m.particles > 0) m.mean = sum / static_cast<double>(m.particles);
+  return m;
 }
 
 NormalFit fit_normal_to_histogram(const std::vector<double>& probability) {

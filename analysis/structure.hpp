@@ -49,9 +49,23 @@ double sphere_slab_volume(double z, double r, double lo, double hi);
 // φ in the slab [lo_frac·h, hi_frac·h].
 double slab_volume_fraction(const Packing& p, double lo_frac = default_slab_lo, double hi_frac = default_slab_hi);
 
+// φ between two explicit planes s.lo < s.hi [m]: Σ_i V_i / (Lx·Ly·(s.hi - s.lo)), V_i exact (sphere_slab_volume).
+double volume_fraction(const Packing& p, const Slab& s);
+
 // Particle–particle pairs (i < j) with |x_i - x_j| < (r_i + r_j)(1 + tolerance), minimum image; O(N).
 std::vector<std::pair<std::size_t, std::size_t>> geometric_contacts(const Packing& p,
                                                                     double tolerance = default_contact_tolerance);
+
+// Geometric Z of every particle: its number of geometric contacts (floor not counted).
+std::vector<int> geometric_coordination_numbers(const Packing& p, double tolerance = default_contact_tolerance);
+
+// Mean of per_particle over the particles whose centres lie in s (Slab::contains), and their number;
+// mean = 0 when there are none.
+struct SlabMean {
+  double mean = 0.0;
+  std::size_t particles = 0;
+};
+SlabMean slab_mean(const Packing& p, const std::vector<int>& per_particle, const Slab& s);
 
 // Least-squares fit of a normal density to the histogram P(Z = k) (k = 0 .. max Z + 1):
 //   P(k) ≈ A·exp(-(k - μ)²/(2σ²)) / (σ√(2π)),
