@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "dem/common/check.hpp"
+#include "dem/common/error.hpp"
 
 namespace adem::analysis {
 
@@ -57,7 +58,88 @@ json distribution_json(const ForceDistribution& d, bool with_fits) {
   return j;
 }
 
+// The definition of each reading, in the words of docs/analysis.md.
+std::string reading_definition(Reading r, double lo, double hi) {
+  const std::string slab = printf_string("slab [%.3g h, %.3g h]", lo, hi);
+  switch (r) {
+    case Reading::top: return "h = max(z_i + r_i), the top of the highest sphere; " + slab;
+    case Reading::surface:
+      return "h = mean of the height map H(x, y) = max_i (z_i + sqrt(r_i^2 - rho_i^2)), 0 where only the floor is "
+             "below; " + slab;
+    case Reading::equivalent:
+      return "h = V / (Lx Ly phi_bulk), V the particle volume above the floor (the height of a uniform bulk block "
+             "holding it); " + slab;
+    case Reading::bulk: return "phi over the bulk plateau [z_a, z_b] of the profile";
+  }
+  return "";
+}
+
+// A length in m and in mean diameters, or null when it is not defined (no plateau).
+void put_length(json& j, const std::string& key, double v, double d, bool defined = true) {
+  j[key] = defined ? json(v) : json(nullptr);
+  j[key + "_over_d"] = defined ? json(v / d) : json(nullptr);
+}
+
 }  // namespace
+
+json readings_json(const ProfileAnalysis& p) {
+  const double d = p.profile.diameter;
+  json j;
+  for (const Reading r : all_readings) {
+    const SlabReading& s = p.reading(r);
+    json e;
+    e["definition"] = reading_definition(r, p.slab_lo, p.slab_hi);
+    e["available"] = s.available;
+    if (!s.available) {
+      e["note"] = s.note;
+    } else {
+      if (r != Reading::bulk) put_length(e, "height", s.height, d);
+      e["slab"] = {s.slab.lo, s.slab.hi};
+      e["slab_over_d"] = {s.slab.lo / d, s.slab.hi / d};
+      e["volume_fraction"] = s.phi;
+      if (r == Reading::bulk) e["volume_fraction_error"] = s.phi_error;
+      e["coordination_number"] = s.coordination;
+      e["slab_particles"] = s.particles;
+    }
+    j[to_string(r)] = e;
+  }
+  return j;
+}
+
+json profile_json(const ProfileAnalysis& p) {
+  const double d = p.profile.diameter;
+  const ProfileOptions& o = p.options;
+  const Plateau& pl = p.plateau;
+  json j;
+  put_length(j, "height", p.profile.height, d);
+  put_length(j, "bin_width", p.profile.bin_width, d);
+  j["bins"] = p.profile.phi.size();
+  json s;
+  put_length(s, "mean_height", p.surface.mean, d);
+  put_length(s, "roughness", p.surface.roughness, d);
+  s["covered_fraction"] = p.surface.covered;
+  s["grid"] = {p.surface.nx, p.surface.ny};
+  s["grid_spacing_over_d"] = o.surface_grid_d;
+  j["surface"] = s;
+  json b;
+  b["found"] = pl.found;
+  if (!pl.found) b["note"] = pl.note;
+  put_length(b, "start", pl.extent.lo, d);
+  put_length(b, "end", pl.extent.hi, d);
+  b["volume_fraction"] = pl.found ? json(pl.phi) : json(nullptr);
+  b["volume_fraction_error"] = pl.found ? json(pl.phi_error) : json(nullptr);
+  b["blocks"] = pl.blocks;
+  b["window_over_d"] = o.plateau_window_d;
+  b["tolerance"] = o.plateau_tolerance;
+  b["min_extent_over_d"] = o.plateau_min_extent_d;
+  j["plateau"] = b;
+  j["particle_volume"] = p.particle_volume;
+  put_length(j, "equivalent_height", p.equivalent_height, d, pl.found);
+  put_length(j, "half_density_height", p.half_density_height, d, pl.found);
+  put_length(j, "top_zone", p.top_zone, d, pl.found);
+  put_length(j, "top_zone_below_surface", p.top_zone_below_surface, d, pl.found);
+  return j;
+}
 
 PackingAnalysis analyze(const Packing& p, const AnalysisOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -70,8 +152,16 @@ PackingAnalysis analyze(const Packing& p, const AnalysisOptions& o) {
   a.diameter = mean_diameter(p);
   a.height = packing_height(p);
   a.slab = slab_bounds(p, o.slab_lo, o.slab_hi);
-  a.volume_fraction = slab_volume_fraction(p, o.slab_lo, o.slab_hi);
   a.coordination = coordination(p, {o.slab_lo, o.slab_hi, o.contact_tolerance});
+  a.profile = analyse_profile(p, a.coordination.per_particle, o.slab_lo, o.slab_hi, o.profile);
+  a.reading = o.reading;
+  const SlabReading& chosen = a.profile.reading(o.reading);
+  if (!chosen.available)
+    throw InputError("phi_reading", std::string("the ") + to_string(o.reading) +
+                                        " reading needs a bulk plateau and this packing has none: " +
+                                        a.profile.plateau.note + " (choose top or surface)");
+  a.volume_fraction = chosen.phi;
+  a.coordination_number = chosen.coordination;
   a.rdf = radial_distribution(p, {o.slab_lo, o.slab_hi, o.rdf_bin_width_d, o.rdf_r_max_d});
   for (std::size_t b = 0; b < a.rdf.r.size(); ++b)
     if (a.rdf.r[b] >= 0.5 * a.diameter && a.rdf.r[b] <= 1.5 * a.diameter && a.rdf.g[b] > a.rdf_peak_g) {
@@ -149,7 +239,10 @@ json to_json(const PackingAnalysis& a) {
   j["mean_diameter"] = a.diameter;
   j["height"] = a.height;
   j["slab"] = {a.slab.lo, a.slab.hi};
+  j["phi_reading"] = to_string(a.reading);
   j["volume_fraction"] = a.volume_fraction;
+  j["readings"] = readings_json(a.profile);
+  j["profile"] = profile_json(a.profile);
   const CoordinationResult& c = a.coordination;
   json cj;
   cj["definition"] = "geometric: |x_i - x_j| < (r_i + r_j)(1 + tolerance), slab particles, floor excluded";
@@ -217,7 +310,7 @@ json to_json(const PackingAnalysis& a) {
     j["regime"] = to_string(regime(*a.adhesion_parameter));
   }
   // Names the deposition engine's summary.json uses, so summaries and analyses feed the same ensemble fit.
-  j["coordination_number"] = c.mean;
+  j["coordination_number"] = a.coordination_number;
   j["analysis_seconds"] = a.seconds;
   return j;
 }
@@ -232,7 +325,9 @@ std::string summary_table(const PackingAnalysis& a) {
   s << printf_string("%-22s %.6g m = %.4g d (top of the highest sphere)\n", "height h", a.height, a.height / d);
   s << printf_string("%-22s [%.4g, %.4g] m = [%.3g h, %.3g h], %zu particle centres\n", "slab", a.slab.lo, a.slab.hi,
                      a.slab.lo / a.height, a.slab.hi / a.height, c.slab_particles);
-  s << printf_string("%-22s %.5f\n", "volume fraction phi", a.volume_fraction);
+  s << printf_string("%-22s %.5f (%s reading; Z %.4f)\n", "volume fraction phi", a.volume_fraction,
+                     to_string(a.reading), a.coordination_number);
+  s << readings_table(a.profile);
   s << printf_string("%-22s %.4f (slab; variance %.4f); all particles %.4f; floor contacts %zu (not in Z)\n",
                      "coordination Z", c.mean, c.variance, c.mean_all, c.floor_contacts);
   if (c.normal_fit.ok)
@@ -291,6 +386,42 @@ std::string summary_table(const PackingAnalysis& a) {
   return s.str();
 }
 
+std::string readings_table(const ProfileAnalysis& p) {
+  std::ostringstream s;
+  const double d = p.profile.diameter;
+  for (const Reading r : all_readings) {
+    const SlabReading& x = p.reading(r);
+    const char* label = r == all_readings.front() ? "phi readings" : "";
+    if (!x.available) {
+      s << printf_string("%-22s %-10s unavailable: %s\n", label, to_string(r), x.note.c_str());
+      continue;
+    }
+    std::string phi = printf_string("%.4f", x.phi);
+    if (r == Reading::bulk) phi += printf_string(" +- %.4f", x.phi_error);
+    std::string where;
+    switch (r) {
+      case Reading::top: where = printf_string("h = %.4g d (top of the highest sphere)", x.height / d); break;
+      case Reading::surface:
+        where = printf_string("h = %.4g d (mean surface; roughness %.3g d)", x.height / d, p.surface.roughness / d);
+        break;
+      case Reading::equivalent: where = printf_string("h = %.4g d (V / (Lx Ly phi_bulk))", x.height / d); break;
+      case Reading::bulk: where = "the bulk plateau"; break;
+    }
+    s << printf_string("%-22s %-10s %-16s Z %.3f  over [%.3g d, %.3g d], %s\n", label, to_string(r), phi.c_str(),
+                       x.coordination, x.slab.lo / d, x.slab.hi / d, where.c_str());
+  }
+  if (p.plateau.found)
+    s << printf_string("%-22s %.3g d = %.4g m above the plateau (h_top - z_b); %.3g d below the mean surface\n",
+                       "top zone", p.top_zone / d, p.top_zone, p.top_zone_below_surface / d);
+  else
+    s << printf_string("%-22s unknown: no bulk plateau\n", "top zone");
+  s << printf_string("%-22s %zu bins of %.3g d from the floor to h_top", "profile", p.profile.phi.size(),
+                     p.profile.bin_width / d);
+  if (p.plateau.found) s << printf_string("; half-density height %.4g d", p.half_density_height / d);
+  s << "\n";
+  return s.str();
+}
+
 std::string ensemble_table(const std::vector<EnsembleRun>& runs, const PhiFit& phi, const ZFit& z) {
   std::ostringstream s;
   s << printf_string("%-32s %10s %8s %8s  %s\n", "run", "Ad", "phi", "Z", "regime");
@@ -332,6 +463,19 @@ std::string pz_csv(const PackingAnalysis& a) {
     }
     s << k << ',' << n << ',' << static_cast<double>(n) / ns << ',' << fit << ',' << m << ','
       << static_cast<double>(m) / ns << "\n";
+  }
+  return s.str();
+}
+
+std::string profile_csv(const PackingAnalysis& a) {
+  const Profile& f = a.profile.profile;
+  std::ostringstream s;
+  s.precision(10);
+  s << "z_m,z_over_d,z_over_h,z_lo_m,z_hi_m,phi,coordination,particles\n";
+  for (std::size_t k = 0; k < f.phi.size(); ++k) {
+    const double z = 0.5 * (f.lo[k] + f.hi[k]);
+    s << z << ',' << z / f.diameter << ',' << z / f.height << ',' << f.lo[k] << ',' << f.hi[k] << ',' << f.phi[k]
+      << ',' << f.coordination[k] << ',' << f.particles[k] << "\n";
   }
   return s.str();
 }

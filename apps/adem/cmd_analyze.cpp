@@ -38,6 +38,11 @@ struct AnalyzeOptions {
   double r_max = 0.0;
   std::vector<std::string> fit_ranges;
   double force_bin_width = 0.1;
+  std::string phi_reading = "top";
+  double profile_bin = an::default_profile_bin_d;
+  double surface_grid = an::default_surface_grid_d;
+  double plateau_start = an::default_plateau_start_d;
+  double plateau_tolerance = an::default_plateau_tolerance;
   bool include_floor_forces = false;
   std::string phi_rcp = "0.64";
   std::string phi_fit_range = "0.01,20";
@@ -183,6 +188,48 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
   return made;
 }
 
+// φ(z) and Z(z) against z/d with the slab of every reading and the bulk plateau. The script names profile.csv
+// relative to its own folder, so `gnuplot profile.gp` there re-makes profile.png.
+bool profile_plot(const an::PackingAnalysis& a, const fs::path& dir) {
+  const an::ProfileAnalysis& p = a.profile;
+  const double d = a.diameter;
+  std::string s = "if (!exists(\"outfile\")) outfile = \"profile.png\"\n" +
+                  gp_header(a.label + ": phi(z) and Z(z), bins of " + num(std::round(p.profile.bin_width / d * 1e3) / 1e3) +
+                                " d",
+                            "z / d", "volume fraction phi(z)");
+  s += "set terminal pngcairo size 1000,700 font \",12\"\nset key below maxcols 3\nset y2label \"coordination Z(z)\"\nset ytics nomirror\nset y2tics\n"
+       "set yrange [0:*]\nset y2range [0:*]\nset xrange [0:" + num(p.profile.height / d) + "]\n";
+  std::string plot = "plot \"profile.csv\" every ::1 using 2:6 with histeps lw 2 lc rgb \"black\" title \"phi(z)\", "
+                     "\"\" every ::1 using 2:($8 > 0 ? $7 : 1/0) axes x1y2 with points pt 7 ps 0.6 lc rgb \"gray50\" "
+                     "title \"Z(z) (centres in the bin)\"";
+  const an::Plateau& pl = p.plateau;
+  if (pl.found) {
+    s += "set object 1 rect from " + num(pl.extent.lo / d) + ",graph 0 to " + num(pl.extent.hi / d) +
+         ",graph 1 fc rgb \"#2ca02c\" fs transparent solid 0.15 noborder behind\n";
+    plot += ", (x >= " + num(pl.extent.lo / d) + " && x <= " + num(pl.extent.hi / d) + ") ? " + num(pl.phi) +
+            " : 1/0 with lines lw 3 lc rgb \"#2ca02c\" title sprintf(\"bulk plateau: phi = %.3f\", " + num(pl.phi) + ")";
+  }
+  // The slab bounds of the h readings: verticals, one colour and dash per reading (surface and equivalent
+  // often nearly coincide).
+  struct Style {
+    an::Reading reading;
+    const char* colour;
+    const char* dash;
+  };
+  for (const Style& st : {Style{an::Reading::top, "#d62728", "2"}, Style{an::Reading::surface, "#ff7f0e", "3"},
+                          Style{an::Reading::equivalent, "#9467bd", "4"}}) {
+    const an::SlabReading& x = p.reading(st.reading);
+    if (!x.available) continue;
+    const std::string line = std::string("lw 2 dt ") + st.dash + " lc rgb \"" + st.colour + "\"";
+    for (const double z : {x.slab.lo, x.slab.hi})
+      s += "set arrow from " + num(z / d) + ",graph 0 to " + num(z / d) + ",graph 1 nohead " + line + "\n";
+    plot += ", 1/0 with lines " + line + " title sprintf(\"" + an::to_string(st.reading) + " slab: phi = %.3f\", " +
+            num(x.phi) + ")";
+  }
+  s += plot + "\n";
+  return run_gnuplot_in_folder(dir / "profile.png", s);
+}
+
 std::vector<std::string> ensemble_plots(const an::PhiFit& phi, const an::ZFit& z, const an::EnsembleOptions& eo,
                                         const fs::path& dir) {
   std::vector<std::string> made;
@@ -230,6 +277,12 @@ void run_analyze(const AnalyzeOptions& o) {
   if (o.r_max != 0.0) check::positive("r_max", o.r_max);
   ao.rdf_bin_width_d = o.dr;
   ao.rdf_r_max_d = o.r_max;
+  ao.reading = an::parse_reading("phi_reading", o.phi_reading);
+  ao.profile.bin_width_d = o.profile_bin;
+  ao.profile.surface_grid_d = o.surface_grid;
+  ao.profile.plateau_start_d = o.plateau_start;
+  ao.profile.plateau_tolerance = o.plateau_tolerance;
+  an::validate(ao.profile);
   check::positive("force_bin_width", o.force_bin_width);
   ao.forces.bin_width = o.force_bin_width;
   ao.forces.include_floor = o.include_floor_forces;
@@ -274,13 +327,18 @@ void run_analyze(const AnalyzeOptions& o) {
     r.format = f;
     const an::LoadedPacking lp = an::read_packing(path, r);
     PackingResult pr;
-    pr.analysis = an::analyze(lp.packing, ao);
+    try {
+      pr.analysis = an::analyze(lp.packing, ao);
+    } catch (const InputError& e) {  // the options are valid: what failed is this packing's (--phi-reading bulk)
+      throw InputError(e.key(), file + ": " + e.detail());
+    }
     pr.analysis.label = file;
     pr.analysis.format = an::to_string(lp.format);
     pr.analysis.adhesion_parameter = lp.adhesion_parameter;
     pr.dir_name = names[index];
     if (lp.adhesion_parameter)
-      runs.push_back({pr.dir_name, *lp.adhesion_parameter, pr.analysis.volume_fraction, pr.analysis.coordination.mean});
+      runs.push_back(
+          {pr.dir_name, *lp.adhesion_parameter, pr.analysis.volume_fraction, pr.analysis.coordination_number});
     packings.push_back(std::move(pr));
   }
   if (packings.size() == 1) packings[0].dir_name.clear();
@@ -302,7 +360,8 @@ void run_analyze(const AnalyzeOptions& o) {
     const an::PackingAnalysis& a = pr.analysis;
     io::write_text_atomically(pdir / "pz.csv", an::pz_csv(a));
     io::write_text_atomically(pdir / "gr.csv", an::rdf_csv(a));
-    json files = {"pz.csv", "gr.csv"};
+    io::write_text_atomically(pdir / "profile.csv", an::profile_csv(a));
+    json files = {"pz.csv", "gr.csv", "profile.csv"};
     if (a.forces.available) {
       io::write_text_atomically(pdir / "pf_signed_lin.csv", an::histogram_csv(a.forces.signed_normal.linear));
       files.push_back("pf_signed_lin.csv");
@@ -315,8 +374,10 @@ void run_analyze(const AnalyzeOptions& o) {
         files.push_back("pf_" + name + "_log.csv");
       }
     }
-    if (!o.no_plots)
+    if (!o.no_plots) {
       for (const auto& png : packing_plots(a, pdir)) files.push_back(png);
+      if (profile_plot(a, pdir)) files.push_back("profile.png");
+    }
     json j = an::to_json(a);
     j["output_directory"] = pdir.string();
     j["outputs"] = files;
@@ -363,7 +424,8 @@ void run_analyze(const AnalyzeOptions& o) {
 void register_analyze(CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
   CLI::App* c = app.add_subcommand(
-      "analyze", "Packing analysis: phi, Z, P(Z), g(r), contact network, force distributions; ensemble fits phi(Ad), Z(Ad)");
+      "analyze", "Packing analysis: phi (four readings of the slab), phi(z) and Z(z) profiles, Z, P(Z), g(r), contact network, "
+      "force distributions; ensemble fits phi(Ad), Z(Ad)");
   c->add_option("files", o->files,
                 "Packings (packing.h5, CSV, XYZ, LAMMPS dump custom) and/or run summaries (JSON); several files with Ad "
                 "give the ensemble fits")
@@ -373,6 +435,21 @@ void register_analyze(CLI::App& app) {
   c->add_option("--box", o->box, "Box lengths LX,LY [m] (CSV/XYZ without a box header; overrides the file's box)");
   c->add_option("--periodic", o->periodic, "Periodic directions: xy, x, y or none (default: from the file, else xy)");
   c->add_option("--slab", o->slab, "Slab LO,HI as fractions of the packing height h")->capture_default_str();
+  c->add_option("--phi-reading", o->phi_reading,
+                "Which reading of the slab phi is THE phi (table, volume_fraction, ensemble fit): top, surface, "
+                "equivalent or bulk")
+      ->capture_default_str();
+  c->add_option("--profile-bin", o->profile_bin,
+                "Bin width of the phi(z), Z(z) profiles in mean diameters, in (0, 1]; also the bulk plateau's step")
+      ->capture_default_str();
+  c->add_option("--surface-grid", o->surface_grid, "Spacing of the surface height map in mean diameters, in (0, 1]")
+      ->capture_default_str();
+  c->add_option("--plateau-start", o->plateau_start,
+                "Bottom z_a of the bulk plateau in mean diameters (the floor zone below it is excluded)")
+      ->capture_default_str();
+  c->add_option("--plateau-tolerance", o->plateau_tolerance,
+                "Relative tolerance of the bulk plateau: its top 1-d window holds at least (1 - tol) of its phi")
+      ->capture_default_str();
   c->add_option("--contact-tolerance", o->contact_tolerance,
                 "epsilon: contact when |x_i - x_j| < (r_i + r_j)(1 + epsilon); 0 = strict")
       ->capture_default_str();
