@@ -156,16 +156,21 @@ Plateau bulk_plateau(const Packing& p, const ProfileOptions& o) {
               in_d(za + w, d) + ")";
     return pl;
   }
-  // Windows [t - w, t], tops t_k = z_a + w + k·Δz <= h_top; z_b = the highest t_k whose window holds at least
-  // (1 - tol) of the mean φ over [z_a, t_k]. The scan runs down from the top, so a dip inside the bulk (a loose
-  // packing's 1-d windows scatter by ~10 %) cannot cut the plateau; k = 0 (the window is the whole candidate)
-  // always qualifies.
+  // Windows [t_k - w, t_k], tops t_k = z_a + w + k·Δz <= h_top; z_b = the highest t_k whose window holds at least
+  // (1 - tol) of the mean φ of the windows below it (k = 0 has none and always qualifies). The scan runs down from
+  // the top, so a loose window inside the bulk (a loose packing's 1-d windows scatter by ~10 %) cannot cut the
+  // plateau short. The reference is the windows' mean, not φ over [z_a, t_k]: in a layered crystal every 1-d
+  // window has the bulk φ, an interval of a fractional number of periods does not.
   const auto steps = static_cast<std::size_t>(std::floor((h - za - w) / step + edge_slack));
-  for (std::size_t k = steps + 1; k-- > 0;) {
+  std::vector<double> below(steps + 2, 0.0);  // below[k] = Σ φ of the windows 0 .. k-1
+  for (std::size_t k = 0; k <= steps; ++k) {
     const double top = za + w + static_cast<double>(k) * step;
-    const double phi_w = volume_fraction(p, {top - w, top});
-    if (phi_w >= (1.0 - tol) * volume_fraction(p, {za, top}) || k == 0) {
-      pl.extent.hi = top;
+    below[k + 1] = below[k] + volume_fraction(p, {top - w, top});
+  }
+  for (std::size_t k = steps + 1; k-- > 0;) {
+    const double phi_w = below[k + 1] - below[k];
+    if (k == 0 || phi_w >= (1.0 - tol) * below[k] / static_cast<double>(k)) {
+      pl.extent.hi = za + w + static_cast<double>(k) * step;
       break;
     }
   }

@@ -23,10 +23,10 @@
 //
 // Bulk plateau [z_a, z_b]: the floor zone z < z_a = plateau_start_d·d (default 3 d) is excluded (layering against
 // the flat floor). Candidate tops t_k = z_a + w + k·Δz ≤ h_top (w = plateau_window_d·d = 1 d, Δz the bin width);
-// z_b is the HIGHEST t_k whose top window [t_k - w, t_k] still holds at least (1 - tol)·φ[z_a, t_k] (tol =
-// plateau_tolerance = 5 %), found by scanning down from h_top through the unconsolidated top zone, where the
-// windows are looser than the bulk. φ_bulk = φ over [z_a, z_b] (exact). Scanning from the top, a loose window
-// inside the bulk (noise) cannot cut the plateau short. A sharp step down in φ ends the plateau exactly at the
+// z_b is the HIGHEST t_k whose top window [t_k - w, t_k] still holds at least (1 - tol) times the mean φ of the
+// windows below it (tol = plateau_tolerance = 5 %), found by scanning down from h_top through the unconsolidated
+// top zone, where the windows are looser than the bulk. φ_bulk = φ over [z_a, z_b] (exact). Scanning from the
+// top, a loose window inside the bulk (noise) cannot cut the plateau short. A sharp step down in φ ends the plateau exactly at the
 // step; a linear decline ends it half a window above the height where the local φ has fallen by tol. The plateau
 // must be at least plateau_min_extent_d·d thick (default 2 d), else the packing has no bulk: the bulk and
 // equivalent readings are then unavailable, with the reason.
@@ -47,7 +47,7 @@ inline constexpr double default_profile_bin_d = 0.25;       // Δz/d: four bins 
 inline constexpr double default_surface_grid_d = 0.05;      // height-map spacing / d: 20 samples per diameter
 inline constexpr double default_plateau_start_d = 3.0;      // z_a/d: the floor's layering zone
 inline constexpr double default_plateau_window_d = 1.0;     // w/d: smoothing window of the plateau test
-inline constexpr double default_plateau_tolerance = 0.05;   // relative: the top window holds ≥ (1 - tol) φ_plateau
+inline constexpr double default_plateau_tolerance = 0.05;   // relative: the top window holds ≥ (1 - tol) of the rest
 inline constexpr double default_plateau_min_extent_d = 2.0; // (z_b - z_a)/d below which there is no bulk
 
 struct ProfileOptions {

@@ -1,5 +1,6 @@
 adem_test(test_analysis unit adem_analysis SOURCES
   test_structure.cpp
+  test_profile.cpp
   test_forces.cpp
   test_ensemble.cpp
   test_readers.cpp

@@ -30,6 +30,19 @@ inline Packing simple_cubic(int nx, int ny, int nz, double r) {
   return p;
 }
 
+// The simple cubic lattice above (n layers, h = n d) under a loose top layer: one sphere on every other column
+// in x and in y (occupancy 1/4; nx, ny even), each resting on the column below at z = r + n d, so h = (n + 1) d.
+inline Packing simple_cubic_under_loose_layer(int nx, int ny, int nz, double r) {
+  Packing p = simple_cubic(nx, ny, nz, r);
+  const double d = 2.0 * r;
+  for (int j = 0; j < ny; j += 2)
+    for (int i = 0; i < nx; i += 2) {
+      p.position.emplace_back((i + 0.5) * d, (j + 0.5) * d, r + nz * d);
+      p.radius.push_back(r);
+    }
+  return p;
+}
+
 // FCC with (001) layers parallel to the floor: cubic cell a = √2·d, layer spacing a/2, two spheres per a × a
 // cell and layer; even layers at (0, 0) and (a/2, a/2), odd ones at (a/2, 0) and (0, a/2), shifted by a/4.
 inline Packing fcc(int nx, int ny, int layers, double r) {
