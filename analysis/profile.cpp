@@ -177,9 +177,9 @@ Plateau bulk_plateau(const Packing& p, const ProfileOptions& o) {
   const double extent = pl.extent.thickness();
   pl.phi = volume_fraction(p, pl.extent);
   if (extent < o.plateau_min_extent_d * d * (1.0 - edge_slack)) {
-    pl.note = "above " + in_d(pl.extent.hi, d) + " phi falls more than " +
-              format_value(100.0 * tol) + " % below its level over [" + in_d(pl.extent.lo, d) + ", " +
-              in_d(pl.extent.hi, d) + "], thinner than " + in_d(o.plateau_min_extent_d * d, d);
+    pl.note = "phi holds its level within " + format_value(100.0 * tol) + " % only over [" + in_d(pl.extent.lo, d) +
+              ", " + in_d(pl.extent.hi, d) + "] (" + in_d(extent, d) + " thick, less than " +
+              in_d(o.plateau_min_extent_d * d, d) + ")";
     return pl;
   }
   if (!(pl.phi > 0.0)) {

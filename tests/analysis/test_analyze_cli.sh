@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # adem analyze contract: good input → analysis.json + CSV tables (+ PNGs); bad input → exactly one line on
-# stderr, a non-zero exit and no output at all (not even a partial directory).
+# stderr, exit code 2 and no output at all (not even a partial directory).
 # Usage: test_analyze_cli.sh path/to/adem path/to/tests/analysis/data
 set -u
 adem="$1"
@@ -21,7 +21,7 @@ expect_error() {  # expect_error "description" "expected text in the message" ar
   local rc=$?
   local lines
   lines=$(wc -l <"$work/stderr")
-  if [ "$rc" -eq 0 ] || [ "$lines" -ne 1 ] || [ -e "$out" ] || ! grep -q -- "$text" "$work/stderr"; then
+  if [ "$rc" -ne 2 ] || [ "$lines" -ne 1 ] || [ -e "$out" ] || ! grep -q -- "$text" "$work/stderr"; then
     bad "$what (rc=$rc, stderr lines=$lines, output exists: $([ -e "$out" ] && echo yes || echo no))"; cat "$work/stderr"
   else
     ok
@@ -52,6 +52,13 @@ expect_error "bad slab"                  "--slab"                "$dump" --slab 
 expect_error "bad contact tolerance"     "--contact-tolerance"   "$dump" --contact-tolerance -1
 expect_error "bad phi-rcp"               "--phi-rcp"             "$dump" --phi-rcp high
 expect_error "summary without Ad"        "no adhesion parameter" "$work/noad.json"
+expect_error "unknown phi reading"       "--phi-reading: must be one of top, surface, equivalent, bulk" "$dump" --phi-reading nope
+expect_error "zero profile bin"          "--profile-bin: must be in (0, 1]" "$dump" --profile-bin 0
+expect_error "NaN profile bin"           "--profile-bin"         "$dump" --profile-bin nan
+expect_error "bad plateau tolerance"     "--plateau-tolerance"   "$dump" --plateau-tolerance 1
+# The fixture is 5.4 d thick: no 2-d plateau above the 3-d floor zone, so no bulk reading (but an analysis).
+expect_error "bulk reading, thin packing" "--phi-reading: .*needs a bulk plateau and this packing has none" "$dump" --phi-reading bulk
+expect_error "equivalent, thin packing"  "--phi-reading"         "$dump" --phi-reading equivalent
 expect_error "one bad file among good"   "not a finite number"   "$dump" "$work/nan.csv"
 
 # Good input: the LAMMPS dump, table on stdout, files written.
@@ -60,9 +67,28 @@ if "$adem" analyze "$dump" --out "$work/a" >"$work/stdout" 2>"$work/stderr" \
    && [ -s "$work/a/analysis.json" ] && [ -s "$work/a/pz.csv" ] && [ -s "$work/a/gr.csv" ] \
    && grep -q '"volume_fraction"' "$work/a/analysis.json" && [ ! -s "$work/stderr" ]; then ok; else
   bad "LAMMPS dump analysis"; cat "$work/stderr"; fi
+# The profiles and readings: profile.csv, the readings in the table (bulk unavailable here) and in the JSON.
+if [ -s "$work/a/profile.csv" ] && head -1 "$work/a/profile.csv" | grep -q '^z_m,z_over_d,z_over_h,' \
+   && grep -q "phi readings" "$work/stdout" && grep -q "bulk .*unavailable: no bulk plateau" "$work/stdout" \
+   && grep -q '"readings"' "$work/a/analysis.json" && grep -q '"phi_reading": "top"' "$work/a/analysis.json"; then ok; else
+  bad "profile and readings outputs"; fi
 if command -v gnuplot >/dev/null 2>&1; then
-  if [ -s "$work/a/pz.png" ] && [ -s "$work/a/gr.png" ]; then ok; else bad "PNG plots"; fi
+  if [ -s "$work/a/pz.png" ] && [ -s "$work/a/gr.png" ] && [ -s "$work/a/profile.png" ]; then ok; else bad "PNG plots"; fi
+  # profile.gp names its data relative to its folder: re-runnable there as it stands.
+  if (cd "$work/a" && rm profile.png && gnuplot profile.gp 2>/dev/null) && [ -s "$work/a/profile.png" ]; then ok; else
+    bad "gnuplot profile.gp in its folder"; fi
 fi
+# A simple cubic slab, 4 x 4 x 8 spheres of d = 1 um: a bulk plateau [3 d, 8 d] with phi = pi/6.
+awk 'BEGIN { print "# box: 4e-6, 4e-6"; print "x,y,z,radius";
+             for (k = 0; k < 8; k++) for (j = 0; j < 4; j++) for (i = 0; i < 4; i++)
+               printf "%.17g,%.17g,%.17g,5e-7\n", (i + 0.5) * 1e-6, (j + 0.5) * 1e-6, 5e-7 + k * 1e-6 }' >"$work/lattice.csv"
+if "$adem" analyze "$work/lattice.csv" --phi-reading bulk --no-plots --out "$work/l" >"$work/stdout" \
+   && grep -q '"phi_reading": "bulk"' "$work/l/analysis.json" && grep -q "0.52360 (bulk reading" "$work/stdout"; then ok; else
+  bad "bulk reading of a lattice"; cat "$work/stdout"; fi
+# Several packings: each its own profile files.
+if "$adem" analyze "$dump" "$work/lattice.csv" --out "$work/m" >/dev/null \
+   && [ -s "$work/m/lammps_deposit_n200/profile.csv" ] && [ -s "$work/m/lattice/profile.csv" ]; then ok; else
+  bad "profiles of several packings"; ls -R "$work/m"; fi
 # --json prints the same document.
 if "$adem" analyze "$dump" --json --no-plots --out "$work/b" | grep -q '"coordination_number"'; then ok; else bad "--json"; fi
 # --fit-range takes one value per use: a file after it stays a file.
