@@ -409,11 +409,11 @@ std::string readings_table(const ProfileAnalysis& p) {
       case Reading::equivalent: where = printf_string("h = %.4g d (V / (Lx Ly phi_bulk))", x.height / d); break;
       case Reading::bulk: where = "the bulk plateau"; break;
     }
-    s << printf_string("%-22s %-10s %-16s Z %.3f  over [%.3g d, %.3g d], %s\n", label, to_string(r), phi.c_str(),
+    s << printf_string("%-22s %-10s %-16s Z %.3f  over [%.4g d, %.4g d], %s\n", label, to_string(r), phi.c_str(),
                        x.coordination, x.slab.lo / d, x.slab.hi / d, where.c_str());
   }
   if (p.plateau.found)
-    s << printf_string("%-22s %.3g d = %.4g m above the plateau (h_top - z_b); %.3g d below the mean surface\n",
+    s << printf_string("%-22s %.3g d = %.4g m above the plateau (h_top - z_b); the mean surface at z_b %+.3g d\n",
                        "top zone", p.top_zone / d, p.top_zone, p.top_zone_below_surface / d);
   else
     s << printf_string("%-22s unknown: no bulk plateau\n", "top zone");
