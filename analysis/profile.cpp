@@ -17,6 +17,8 @@ using check::format_value;
 // Bin and window edges are computed as multiples of the step, not accumulated; a relative slack of 1e-9 keeps
 // an edge that lands on h_top (a lattice of whole periods) from being lost to rounding.
 constexpr double edge_slack = 1e-9;
+// Blocks wider than 1 d enter the standard error of φ_bulk only while at least this many remain.
+constexpr std::size_t min_blocks = 8;
 
 // "2.5 d" with the diameter as the unit, for the notes.
 std::string in_d(double z, double d) {
@@ -187,21 +189,29 @@ Plateau bulk_plateau(const Packing& p, const ProfileOptions& o) {
     return pl;
   }
   pl.found = true;
-  // Blocks of at least 1 d (about the structure's correlation length): n = floor(extent/d) >= 2.
-  pl.blocks = std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(extent / d + edge_slack)));
-  const double bw = extent / static_cast<double>(pl.blocks);
-  std::vector<double> phi_b(pl.blocks);
-  double mean = 0.0;
-  for (std::size_t b = 0; b < pl.blocks; ++b) {
-    const double lo = pl.extent.lo + static_cast<double>(b) * bw;
-    phi_b[b] = volume_fraction(p, {lo, b + 1 == pl.blocks ? pl.extent.hi : lo + bw});
-    mean += phi_b[b] / static_cast<double>(pl.blocks);
-  }
-  if (pl.blocks > 1) {
+  // Standard error from blocks (a blocking analysis): n = floor(extent/b) equal blocks of width >= b, for b = 1 d,
+  // 2 d, 4 d, … while n >= 8 (b = 1 d always; the extent of at least 2 d gives n >= 2); the largest SE is kept,
+  // because loose packings correlate over several d and 1-d blocks then underestimate it.
+  for (double b = d;; b *= 2.0) {
+    const auto n = static_cast<std::size_t>(std::floor(extent / b + edge_slack));
+    if (n < 2 || (b > d && n < min_blocks)) break;
+    const double bw = extent / static_cast<double>(n);
+    std::vector<double> phi_b(n);
+    double mean = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double lo = pl.extent.lo + static_cast<double>(k) * bw;
+      phi_b[k] = volume_fraction(p, {lo, k + 1 == n ? pl.extent.hi : lo + bw});
+      mean += phi_b[k] / static_cast<double>(n);
+    }
     double ss = 0.0;
     for (const double v : phi_b) ss += (v - mean) * (v - mean);
-    const double nb = static_cast<double>(pl.blocks);
-    pl.phi_error = std::sqrt(ss / (nb - 1.0) / nb);
+    const double nb = static_cast<double>(n);
+    const double se = std::sqrt(ss / (nb - 1.0) / nb);
+    if (b == d || se > pl.phi_error) {
+      pl.phi_error = se;
+      pl.blocks = n;
+      pl.block_width = bw;
+    }
   }
   return pl;
 }

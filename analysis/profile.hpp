@@ -30,8 +30,9 @@
 // step; a linear decline ends it half a window above the height where the local φ has fallen by tol. The plateau
 // must be at least plateau_min_extent_d·d thick (default 2 d), else the packing has no bulk: the bulk and
 // equivalent readings are then unavailable, with the reason.
-// Standard error of φ_bulk: [z_a, z_b] split into n = floor((z_b - z_a)/d) equal blocks (each ≥ 1 d, about the
-// correlation length of the structure), SE = sd(φ_block)/√n.
+// Standard error of φ_bulk (blocking): [z_a, z_b] split into n = floor((z_b - z_a)/b) equal blocks, SE_b =
+// sd(φ_block)/√n, for b = 1 d, 2 d, 4 d, … while n ≥ 8 (b = 1 d always); the largest SE_b is reported (loose
+// packings correlate over several d, so 1-d blocks alone underestimate it).
 // Top zone: the unconsolidated layer above the plateau, h_top - z_b (and h_surface - z_b below the mean surface).
 #include <array>
 #include <cstddef>
@@ -96,7 +97,8 @@ struct Plateau {
   Slab extent;               // [z_a, z_b]: the accepted windows (also when too thin, for the report)
   double phi = 0.0;          // φ_bulk = φ over [z_a, z_b]
   double phi_error = 0.0;    // standard error from the blocks
-  std::size_t blocks = 0;    // n
+  std::size_t blocks = 0;    // n of the block width that gave it
+  double block_width = 0.0;  // [m]
 };
 Plateau bulk_plateau(const Packing& p, const ProfileOptions& o = {});
 

@@ -129,6 +129,7 @@ json profile_json(const ProfileAnalysis& p) {
   b["volume_fraction"] = pl.found ? json(pl.phi) : json(nullptr);
   b["volume_fraction_error"] = pl.found ? json(pl.phi_error) : json(nullptr);
   b["blocks"] = pl.blocks;
+  put_length(b, "block_width", pl.block_width, d, pl.found);
   b["window_over_d"] = o.plateau_window_d;
   b["tolerance"] = o.plateau_tolerance;
   b["min_extent_over_d"] = o.plateau_min_extent_d;

@@ -137,7 +137,7 @@ TEST_CASE("analysis: bulk plateau and the four readings of a simple cubic slab u
   CHECK_THAT(pl.extent.lo, WithinRel(3.0 * d, 1e-14));
   CHECK_THAT(pl.extent.hi, WithinRel(n * d, 1e-14));
   CHECK_THAT(pl.phi, WithinAbs(pi / 6.0, 1e-12));
-  CHECK(pl.blocks == 3u);
+  CHECK(pl.blocks == 3u);  // 1-d blocks only: 2-d blocks would be fewer than 8
   CHECK(pl.phi_error < 1e-12);
   CHECK_THAT(a.top_zone, WithinRel(d, 1e-12));
 
@@ -207,6 +207,30 @@ TEST_CASE("analysis: the plateau ends at the step for a tolerance below the step
     REQUIRE(pl.found);
     CHECK_THAT(pl.extent.hi, WithinRel((f < 1.0 ? 6.0 : 6.25) * d, 1e-14));
   }
+}
+
+TEST_CASE("analysis: standard error of phi_bulk: the largest over block widths 1, 2, 4 d ... with at least 8 blocks",
+          "[analysis][profile]") {
+  // 19 simple cubic layers; above the floor zone (layer 3 on) groups of 4 layers alternate between full and one
+  // sphere missing (15/16 of π/6). The plateau is [3 d, 19 d]: 16 blocks of 1 d, 8 of 2 d (4 of 4 d are too few),
+  // each set half of each value, so the sample variance is (n/(n-1))·(π/6/32)² and SE_b = (π/6/32)/√(n-1):
+  // the 2-d blocks, correlated over 4 d like a loose packing, give the larger error.
+  const int n = 19;
+  Packing p = fixtures::simple_cubic(columns, columns, n, r);
+  for (int k = n - 1; k >= 3; --k)
+    if (((k - 3) / 4) % 2 == 1) {
+      const auto at = static_cast<std::ptrdiff_t>(k * columns * columns);  // the sphere of column (0, 0)
+      p.position.erase(p.position.begin() + at);
+      p.radius.erase(p.radius.begin() + at);
+    }
+  const Plateau pl = bulk_plateau(p);
+  REQUIRE(pl.found);
+  CHECK_THAT(pl.extent.hi, WithinRel(n * d, 1e-14));
+  CHECK_THAT(pl.phi, WithinAbs(pi / 6.0 * 31.0 / 32.0, 1e-12));
+  CHECK(pl.blocks == 8u);
+  CHECK_THAT(pl.block_width, WithinRel(2.0 * d, 1e-12));
+  CHECK_THAT(pl.phi_error, WithinRel(pi / 6.0 / 32.0 / std::sqrt(7.0), 1e-9));
+  CHECK(pl.phi_error > pi / 6.0 / 32.0 / std::sqrt(15.0));  // what 1-d blocks alone would say
 }
 
 TEST_CASE("analysis: too thin for a bulk: one layer thinner than a 2 d plateau above the floor zone",
