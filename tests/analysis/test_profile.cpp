@@ -265,7 +265,7 @@ TEST_CASE("analysis: too thin for a bulk: one layer thinner than a 2 d plateau a
   CHECK(a.plateau.note.find("thinner than the floor zone") != std::string::npos);
 }
 
-TEST_CASE("analysis: the chosen reading is the packing's phi and Z; top is the default and unchanged",
+TEST_CASE("analysis: the chosen reading is the packing's phi and Z, top is the default and unchanged",
           "[analysis][profile]") {
   const Packing p = fixtures::simple_cubic_under_loose_layer(columns, columns, 8, r);
   const PackingAnalysis top = analyze(p);
