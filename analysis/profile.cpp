@@ -158,11 +158,7 @@ Plateau bulk_plateau(const Packing& p, const ProfileOptions& o) {
               in_d(za + w, d) + ")";
     return pl;
   }
-  // Windows [t_k - w, t_k], tops t_k = z_a + w + k·Δz <= h_top; z_b = the highest t_k whose window holds at least
-  // (1 - tol) of the mean φ of the windows below it (k = 0 has none and always qualifies). The scan runs down from
-  // the top, so a loose window inside the bulk (a loose packing's 1-d windows scatter by ~10 %) cannot cut the
-  // plateau short. The reference is the windows' mean, not φ over [z_a, t_k]: in a layered crystal every 1-d
-  // window has the bulk φ, an interval of a fractional number of periods does not.
+  // Windows [t_k - w, t_k], t_k = z_a + w + k·Δz <= h_top, scanned from the top (definition: profile.hpp).
   const auto steps = static_cast<std::size_t>(std::floor((h - za - w) / step + edge_slack));
   std::vector<double> below(steps + 2, 0.0);  // below[k] = Σ φ of the windows 0 .. k-1
   for (std::size_t k = 0; k <= steps; ++k) {
@@ -189,12 +185,11 @@ Plateau bulk_plateau(const Packing& p, const ProfileOptions& o) {
     return pl;
   }
   pl.found = true;
-  // Standard error from blocks (a blocking analysis): n = floor(extent/b) equal blocks of width >= b, for b = 1 d,
-  // 2 d, 4 d, … while n >= 8 (b = 1 d always; the extent of at least 2 d gives n >= 2); the largest SE is kept,
-  // because loose packings correlate over several d and 1-d blocks then underestimate it.
-  for (double b = d;; b *= 2.0) {
+  // Blocking (profile.hpp): widths b = 1 d, 2 d, 4 d, …; the plateau's 2 d give at least 2 blocks of 1 d.
+  for (int level = 0;; ++level) {
+    const double b = std::ldexp(d, level);  // 2^level d
     const auto n = static_cast<std::size_t>(std::floor(extent / b + edge_slack));
-    if (n < 2 || (b > d && n < min_blocks)) break;
+    if (n < 2 || (level > 0 && n < min_blocks)) break;
     const double bw = extent / static_cast<double>(n);
     std::vector<double> phi_b(n);
     double mean = 0.0;
@@ -207,7 +202,7 @@ Plateau bulk_plateau(const Packing& p, const ProfileOptions& o) {
     for (const double v : phi_b) ss += (v - mean) * (v - mean);
     const double nb = static_cast<double>(n);
     const double se = std::sqrt(ss / (nb - 1.0) / nb);
-    if (b == d || se > pl.phi_error) {
+    if (level == 0 || se > pl.phi_error) {
       pl.phi_error = se;
       pl.blocks = n;
       pl.block_width = bw;
@@ -271,7 +266,8 @@ ProfileAnalysis analyse_profile(const Packing& p, const std::vector<int>& per_pa
     fill(Reading::bulk, pl.extent.hi, pl.extent);
     a.readings[static_cast<std::size_t>(Reading::bulk)].phi_error = pl.phi_error;
   } else {
-    for (const Reading r : {Reading::equivalent, Reading::bulk}) a.readings[static_cast<std::size_t>(r)].note = "no bulk plateau: " + pl.note;
+    for (const Reading r : {Reading::equivalent, Reading::bulk})
+      a.readings[static_cast<std::size_t>(r)].note = "no bulk plateau: " + pl.note;
   }
   return a;
 }

@@ -26,10 +26,12 @@
 // z_b is the HIGHEST t_k whose top window [t_k - w, t_k] still holds at least (1 - tol) times the mean φ of the
 // windows below it (tol = plateau_tolerance = 5 %), found by scanning down from h_top through the unconsolidated
 // top zone, where the windows are looser than the bulk. φ_bulk = φ over [z_a, z_b] (exact). Scanning from the
-// top, a loose window inside the bulk (noise) cannot cut the plateau short. A sharp step down in φ ends the plateau exactly at the
-// step; a linear decline ends it half a window above the height where the local φ has fallen by tol. The plateau
-// must be at least plateau_min_extent_d·d thick (default 2 d), else the packing has no bulk: the bulk and
-// equivalent readings are then unavailable, with the reason.
+// top, a loose window inside the bulk (noise) cannot cut the plateau short; the reference is the windows' mean,
+// not φ over [z_a, t_k], because in a layered crystal every 1-d window holds the bulk φ and an interval of a
+// fractional number of periods does not. A sharp step down in φ ends the plateau exactly at the step; a linear
+// decline ends it half a window above the height where the local φ has fallen by tol. The plateau must be at
+// least plateau_min_extent_d·d thick (default 2 d), else the packing has no bulk: the bulk and equivalent
+// readings are then unavailable, with the reason.
 // Standard error of φ_bulk (blocking): [z_a, z_b] split into n = floor((z_b - z_a)/b) equal blocks, SE_b =
 // sd(φ_block)/√n, for b = 1 d, 2 d, 4 d, … while n ≥ 8 (b = 1 d always); the largest SE_b is reported (loose
 // packings correlate over several d, so 1-d blocks alone underestimate it).

@@ -404,7 +404,8 @@ std::string readings_table(const ProfileAnalysis& p) {
       case Reading::top: where = printf_string("h = %.4g d (top of the highest sphere)", x.height / d); break;
       case Reading::surface:
         where = printf_string("h = %.4g d (mean surface; roughness %.3g d", x.height / d, p.surface.roughness / d);
-        if (p.surface.covered < 1.0) where += printf_string("; the floor shows at %.2g %% of it", 100.0 * (1.0 - p.surface.covered));
+        if (p.surface.covered < 1.0)
+          where += printf_string("; the floor shows at %.2g %% of it", 100.0 * (1.0 - p.surface.covered));
         where += ")";
         break;
       case Reading::equivalent: where = printf_string("h = %.4g d (V / (Lx Ly phi_bulk))", x.height / d); break;

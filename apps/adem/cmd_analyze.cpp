@@ -193,12 +193,11 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
 bool profile_plot(const an::PackingAnalysis& a, const fs::path& dir) {
   const an::ProfileAnalysis& p = a.profile;
   const double d = a.diameter;
+  const std::string bins = num(std::round(p.profile.bin_width / d * 1e3) / 1e3);
   std::string s = "if (!exists(\"outfile\")) outfile = \"profile.png\"\n" +
-                  gp_header(a.label + ": phi(z) and Z(z), bins of " + num(std::round(p.profile.bin_width / d * 1e3) / 1e3) +
-                                " d",
-                            "z / d", "volume fraction phi(z)");
-  s += "set terminal pngcairo size 1000,700 font \",12\"\nset key below maxcols 3\nset y2label \"coordination Z(z)\"\nset ytics nomirror\nset y2tics\n"
-       "set yrange [0:*]\nset y2range [0:*]\nset xrange [0:" + num(p.profile.height / d) + "]\n";
+                  gp_header(a.label + ": phi(z) and Z(z), bins of " + bins + " d", "z / d", "volume fraction phi(z)");
+  s += "set terminal pngcairo size 1000,700 font \",12\"\nset key below maxcols 3\n"
+       "set y2label \"coordination Z(z)\"\nset ytics nomirror\nset y2tics\nset yrange [0:*]\nset y2range [0:*]\nset xrange [0:" + num(p.profile.height / d) + "]\n";
   std::string plot = "plot \"profile.csv\" every ::1 using 2:6 with histeps lw 2 lc rgb \"black\" title \"phi(z)\", "
                      "\"\" every ::1 using 2:($8 > 0 ? $7 : 1/0) axes x1y2 with points pt 7 ps 0.6 lc rgb \"gray50\" "
                      "title \"Z(z) (centres in the bin)\"";
@@ -207,7 +206,8 @@ bool profile_plot(const an::PackingAnalysis& a, const fs::path& dir) {
     s += "set object 1 rect from " + num(pl.extent.lo / d) + ",graph 0 to " + num(pl.extent.hi / d) +
          ",graph 1 fc rgb \"#2ca02c\" fs transparent solid 0.15 noborder behind\n";
     plot += ", (x >= " + num(pl.extent.lo / d) + " && x <= " + num(pl.extent.hi / d) + ") ? " + num(pl.phi) +
-            " : 1/0 with lines lw 3 lc rgb \"#2ca02c\" title sprintf(\"bulk plateau: phi = %.3f\", " + num(pl.phi) + ")";
+            " : 1/0 with lines lw 3 lc rgb \"#2ca02c\" title sprintf(\"bulk plateau: phi = %.3f\", " +
+            num(pl.phi) + ")";
   }
   // The slab bounds of the h readings: verticals, one colour and dash per reading (surface and equivalent
   // often nearly coincide).
@@ -424,8 +424,9 @@ void run_analyze(const AnalyzeOptions& o) {
 void register_analyze(CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
   CLI::App* c = app.add_subcommand(
-      "analyze", "Packing analysis: phi (four readings of the slab), phi(z) and Z(z) profiles, Z, P(Z), g(r), contact network, "
-      "force distributions; ensemble fits phi(Ad), Z(Ad)");
+      "analyze",
+      "Packing analysis: phi (four readings of the slab), phi(z) and Z(z) profiles, Z, P(Z), g(r), contact "
+      "network, force distributions; ensemble fits phi(Ad), Z(Ad)");
   c->add_option("files", o->files,
                 "Packings (packing.h5, CSV, XYZ, LAMMPS dump custom) and/or run summaries (JSON); several files with Ad "
                 "give the ensemble fits")

@@ -170,9 +170,9 @@ TEST_CASE("analysis: bulk plateau and the four readings of a simple cubic slab u
 
   // surface: the slab [0.3, 0.8] of the mean height map. The columns' tops are z_t = (n - 1/2) d, or (n + 1/2) d
   // under a loose sphere; over a column's cell d² the map is z_t + sqrt(r² - ρ²) on the disk (area π r²,
-  // ∫ sqrt(r² - ρ²) dA = 2π r³/3) and the floor 0 in the corners (a simple cubic lattice has straight holes down to
-  // it), so its mean is (π/4) z̄_t + (π/12) d with z̄_t = (n - 1/2 + 1/4) d. The grid samples the disks' area, so its
-  // error is that of the covered fraction (π/4 exactly) times the highest point of the map.
+  // ∫ sqrt(r² - ρ²) dA = 2π r³/3) and the floor 0 in the corners (a simple cubic lattice has straight holes down
+  // to it), so its mean is (π/4) z̄_t + (π/12) d with z̄_t = (n - 1/2 + 1/4) d. The grid samples the disks' area,
+  // so its error is that of the covered fraction (π/4 exactly) times the highest point of the map.
   const SlabReading& surf = a.reading(Reading::surface);
   REQUIRE(surf.available);
   const double continuous = pi / 4.0 * (n - 0.5 + loose_occupancy) * d + pi / 12.0 * d;
