@@ -15,8 +15,9 @@ include(ProjectOptions)   # adem_options / adem_warnings INTERFACE targets
 include(Dependencies)     # find_package of the Debian packages
 include(GitRevision)      # adem_stamp_revision: the git revision in every output (provenance)
 
-# One library per module: adem_dem, adem_equilibrium, adem_analysis, adem_validation (in dependency order).
-foreach(module dem equilibrium analysis validation)
+# One library per module: adem_dem (its layers: dem/CMakeLists.txt), adem_equilibrium, adem_analysis, adem_workflow,
+# adem_validation (in dependency order; README, "Architecture").
+foreach(module dem equilibrium analysis workflow validation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -52,7 +52,7 @@
 #include "dem/contact/scaling.hpp"
 #include "dem/scene/deposition.hpp"
 #include "dem/twobody/experiments.hpp"
-#include "deposit_summary.hpp"
+#include "workflow/run_summary.hpp"
 
 namespace adem::cli {
 
@@ -146,7 +146,7 @@ RunResult run_one(const scene::SceneConfig& base, const std::vector<std::string>
   const bool converged = dep.run();
   const double cpu = cpu_seconds() - c0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const json s = deposit_summary(dep, wall, {ADEM_VERSION, ADEM_GIT_REVISION});
+  const json s = workflow::run_summary(dep, wall, {ADEM_VERSION, ADEM_GIT_REVISION});
   RunResult r;
   r.seed = seed;
   r.converged = converged;

@@ -20,8 +20,8 @@
 #include "dem/io/atomic_file.hpp"
 #include "dem/scene/packing_file.hpp"
 #include "dem/scene/deposition.hpp"
-#include "validation/sweep.hpp"
-#include "deposit_summary.hpp"
+#include "workflow/sweep.hpp"
+#include "workflow/run_summary.hpp"
 #include "plot.hpp"
 
 namespace adem::cli {
@@ -70,7 +70,7 @@ const PaperCase paper_cases[] = {
 };
 
 // The plan's case of this label (its first seed), checked to be built for the paper's Ad.
-const validation::SweepCase& plan_case(const validation::SweepPlan& plan, const fs::path& file, const PaperCase& pc) {
+const workflow::SweepCase& plan_case(const workflow::SweepPlan& plan, const fs::path& file, const PaperCase& pc) {
   for (const auto& c : plan.cases)
     if (c.label == pc.label) {
       if (!c.adhesion_target || std::abs(*c.adhesion_target / pc.Ad - 1.0) > 1e-9)
@@ -83,7 +83,7 @@ const validation::SweepCase& plan_case(const validation::SweepPlan& plan, const 
 
 // The plan's scene of the case (its keys in the plan's order, the seed aside), then the --set overrides, then the
 // calibrated (E, e), N and the seed.
-scene::SceneConfig case_config(const CalibrateOptions& o, const validation::SweepCase& pcase, const cal::Result& r,
+scene::SceneConfig case_config(const CalibrateOptions& o, const workflow::SweepCase& pcase, const cal::Result& r,
                                std::int64_t seed) {
   scene::SceneConfig cfg;
   for (const auto& [key, value] : pcase.overrides)
@@ -197,11 +197,11 @@ void run_calibrate(const CalibrateOptions& o) {
   const cal::Surrogate sur = cal::fit(samples);
   const cal::Result r = cal::calibrate(sur, o.target);
   // Load and validate the verification scenes before anything runs or is written.
-  validation::SweepPlan table3;
+  workflow::SweepPlan table3;
   const fs::path table3_file = fs::path(o.plans) / "table3.toml";
   if (o.verify) {
     if (!fs::exists(table3_file)) throw InputError("plans", "no plan " + table3_file.string());
-    table3 = validation::load_plan(table3_file);
+    table3 = workflow::load_plan(table3_file);
     for (const auto& l : o.cases)
       if (std::none_of(std::begin(paper_cases), std::end(paper_cases), [&](const PaperCase& pc) { return l == pc.label; }))
         throw InputError("cases", "unknown case '" + l + "' (one of a, b, c, d, e, f, g)");
@@ -248,7 +248,7 @@ void run_calibrate(const CalibrateOptions& o) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& pc : paper_cases) {
       if (!chosen(pc)) continue;
-      const validation::SweepCase& pcase = plan_case(table3, table3_file, pc);
+      const workflow::SweepCase& pcase = plan_case(table3, table3_file, pc);
       double phi_sum = 0.0, z_sum = 0.0, wall_sum = 0.0;
       nlohmann::json runs = nlohmann::json::array();
       double U0 = 0.0, radius = 0.0, omega = 0.0;
@@ -261,7 +261,7 @@ void run_calibrate(const CalibrateOptions& o) {
         const auto t0 = std::chrono::steady_clock::now();
         const bool converged = dep.run({}, {});
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        nlohmann::json s = deposit_summary(dep, wall, {ADEM_VERSION, ADEM_GIT_REVISION});
+        nlohmann::json s = workflow::run_summary(dep, wall, {ADEM_VERSION, ADEM_GIT_REVISION});
         if (!o.out.empty()) {
           const fs::path dir = fs::path(o.out) / "verify" / (std::string(pc.label) + "-seed" + std::to_string(seed));
           fs::create_directories(dir);

@@ -16,7 +16,7 @@
 #include "dem/io/atomic_file.hpp"
 #include "dem/scene/packing_file.hpp"
 #include "dem/scene/deposition.hpp"
-#include "deposit_summary.hpp"
+#include "workflow/run_summary.hpp"
 
 namespace adem::cli {
 
@@ -114,11 +114,11 @@ void run_deposit(const DepositOptions& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   scene::write_packing(dir / "packing.h5", dep, {ADEM_VERSION, ADEM_GIT_REVISION});
-  const nlohmann::json summary = deposit_summary(dep, wall, {ADEM_VERSION, ADEM_GIT_REVISION});
+  const nlohmann::json summary = workflow::run_summary(dep, wall, {ADEM_VERSION, ADEM_GIT_REVISION});
   io::write_text_atomically(dir / "summary.json", summary.dump(2) + "\n");
   std::error_code ec;
   fs::remove(ckpt, ec);
-  if (!o.quiet) print_deposit_summary(summary, dir);
+  if (!o.quiet) workflow::print_run_summary(summary, dir);
   if (!converged && o.until > 0.0 && dep.time() > o.until && dep.time() <= cfg.run.max_time)
     std::fprintf(stderr, "adem: note: stopped at --until %g s before the packing came to rest\n", o.until);
   else if (!converged)

@@ -32,8 +32,8 @@
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
 #include "plot.hpp"
-#include "sweep_runner.hpp"
-#include "validation/sweep.hpp"
+#include "workflow/sweep_runner.hpp"
+#include "workflow/sweep.hpp"
 
 #ifndef ADEM_SOURCE_DIR
 #define ADEM_SOURCE_DIR "."
@@ -73,7 +73,7 @@ std::string fmt_g(double v) {
 }
 
 // Ad = ω / (2 ρ_p U0² R), R = r_p / 2 (DESIGN §1.7), of a case's resolved scene.
-double case_ad(const validation::SweepCase& c) {
+double case_ad(const workflow::SweepCase& c) {
   const auto& s = c.config;
   return analysis::adhesion_parameter(s.material.work_of_adhesion, s.particle.density, s.deposition.velocity,
                                       s.particle.radius);
@@ -85,41 +85,41 @@ struct Context {
   bool quick = false;
   int jobs = 1;
   double min_ad = 0.0;  // cases with Ad below this are left out (0: none)
-  std::map<std::string, std::pair<validation::SweepPlan, fs::path>> ran;  // plan name → (plan, its run folder)
+  std::map<std::string, std::pair<workflow::SweepPlan, fs::path>> ran;  // plan name → (plan, its run folder)
   std::map<std::string, std::vector<std::string>> plan_notes;  // plan name → what --min-ad left out, the ΔU check
   std::set<std::string> used;                     // the plans the current figure asked for
   std::vector<std::string> notes;                 // the current figure's other notes (gnuplot failures)
 
   // Runs (or reuses) a plan and returns it with its folder.
-  const std::pair<validation::SweepPlan, fs::path>& plan(const std::string& name) {
+  const std::pair<workflow::SweepPlan, fs::path>& plan(const std::string& name) {
     used.insert(name);
     if (auto it = ran.find(name); it != ran.end()) return it->second;
     const fs::path file = plans / (name + ".toml");
-    validation::SweepPlan p = validation::load_plan(file, quick);
+    workflow::SweepPlan p = workflow::load_plan(file, quick);
     const fs::path dir = out / "runs" / (quick ? name + "-quick" : name);
     const std::size_t planned = p.cases.size();
-    std::erase_if(p.cases, [&](const validation::SweepCase& c) { return case_ad(c) < min_ad; });
+    std::erase_if(p.cases, [&](const workflow::SweepCase& c) { return case_ad(c) < min_ad; });
     // Lowest Ad first: the cost of a deposition grows steeply as Ad falls (docs/reproduction.md), and starting
     // the longest runs first keeps the cores busy to the end (measured on the 38 cases of the φ(U0, ω) grid above
     // Ad = 0.3 on two cores: the wall time was half the summed run times in this order, 1.11 times that in plan
     // order). The packings do not depend on the order: each case is its own process with its own seed.
-    std::vector<const validation::SweepCase*> all;
+    std::vector<const workflow::SweepCase*> all;
     for (const auto& c : p.cases) all.push_back(&c);
-    std::stable_sort(all.begin(), all.end(), [](const validation::SweepCase* a, const validation::SweepCase* b) {
+    std::stable_sort(all.begin(), all.end(), [](const workflow::SweepCase* a, const workflow::SweepCase* b) {
       return case_ad(*a) < case_ad(*b);
     });
-    const CaseRun r = run_cases(p, all, dir, jobs, "  ");
+    const workflow::CaseRun r = workflow::run_cases(p, all, dir, jobs, "  ");
     if (!r.failed.empty())
       throw std::runtime_error("plan " + name + ": " + std::to_string(r.failed.size()) + " case(s) failed (logs in " +
                                dir.string() + "/cases/*/deposit.log)");
     if (!r.not_at_rest.empty()) {  // results, but not packings: left out of every figure (rows_of)
       std::string list;
-      for (int i : r.not_at_rest) list += " " + validation::case_folder(i);
+      for (int i : r.not_at_rest) list += " " + workflow::case_folder(i);
       plan_notes[name].push_back("plan " + name + ": " + std::to_string(r.not_at_rest.size()) +
                                  " case(s) not at rest at run.max_time, left out of the figures:" + list);
     }
     if (p.cases.size() == planned) {
-      validation::write_summary(p, dir);
+      workflow::write_summary(p, dir);
     } else {
       plan_notes[name].push_back("plan " + name + ": " + std::to_string(planned - p.cases.size()) + " of " +
                                  std::to_string(planned) + " cases below Ad = " + fmt_g(min_ad) +
@@ -147,8 +147,8 @@ struct Context {
 };
 
 // The finished cases that came to rest (a case stopped at run.max_time is not a packing).
-json rows_of(const std::pair<validation::SweepPlan, fs::path>& pr) {
-  json rows = validation::merge_rows(pr.first, pr.second, nullptr);
+json rows_of(const std::pair<workflow::SweepPlan, fs::path>& pr) {
+  json rows = workflow::merge_rows(pr.first, pr.second, nullptr);
   json out = json::array();
   for (auto& r : rows)
     if (r.value("converged", true)) out.push_back(std::move(r));
@@ -246,7 +246,7 @@ void fig_phi_u_omega(Context& cx, const fs::path& dir) {
   // One row per run, grouped by (r_p, ω) and sorted by U0 within a group: gnuplot then draws each ω as one
   // unbroken line (rows of other groups between two points would break it).
   struct Row {
-    const validation::SweepCase* c;
+    const workflow::SweepCase* c;
     const json* r;
   };
   std::vector<Row> sorted;
@@ -254,7 +254,7 @@ void fig_phi_u_omega(Context& cx, const fs::path& dir) {
     // By the case's plan index, not its position: with --min-ad the plan holds only a subset of its cases.
     const int index = r["index"].get<int>();
     const auto it = std::find_if(pr.first.cases.begin(), pr.first.cases.end(),
-                                 [&](const validation::SweepCase& k) { return k.index == index; });
+                                 [&](const workflow::SweepCase& k) { return k.index == index; });
     if (it == pr.first.cases.end()) throw std::runtime_error("phi-u-omega: no case " + std::to_string(index));
     sorted.push_back({&*it, &r});
   }

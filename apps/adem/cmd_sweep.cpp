@@ -25,8 +25,8 @@
 #include "commands.hpp"
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
-#include "sweep_runner.hpp"
-#include "validation/sweep.hpp"
+#include "workflow/sweep_runner.hpp"
+#include "workflow/sweep.hpp"
 
 namespace adem::cli {
 
@@ -47,15 +47,15 @@ struct SweepOptions {
 
 void run_sweep(const SweepOptions& o) {
   if (o.plan.empty()) throw InputError("plan", "is required (a sweep plan, e.g. validation/plans/smoke.toml)");
-  const validation::SweepPlan plan = validation::load_plan(o.plan, o.quick);
+  const workflow::SweepPlan plan = workflow::load_plan(o.plan, o.quick);
   const int total = static_cast<int>(plan.cases.size());
   if (o.list) {
     std::printf("plan %s: %d cases%s%s\n", plan.name.c_str(), total, plan.description.empty() ? "" : " — ",
                 plan.description.c_str());
     for (const auto& c : plan.cases) {
-      std::printf("%s %-8s seed %-4lld", validation::case_folder(c.index).c_str(), c.label.c_str(),
+      std::printf("%s %-8s seed %-4lld", workflow::case_folder(c.index).c_str(), c.label.c_str(),
                   static_cast<long long>(c.seed));
-      for (const auto& k : plan.varied_keys) std::printf(" %s=%s", k.c_str(), validation::config_value(c.config, k).c_str());
+      for (const auto& k : plan.varied_keys) std::printf(" %s=%s", k.c_str(), workflow::config_value(c.config, k).c_str());
       std::printf("\n");
     }
     return;
@@ -65,9 +65,9 @@ void run_sweep(const SweepOptions& o) {
   if (o.jobs < 0) throw InputError("jobs", "must be >= 1 (0 = one per core)");
   const fs::path out = o.out;
 
-  const Rank rank = launcher_rank();
+  const workflow::Rank rank = workflow::launcher_rank();
   const std::string prefix = rank.size > 1 ? "rank " + std::to_string(rank.rank) + ": " : "";
-  std::vector<const validation::SweepCase*> mine;
+  std::vector<const workflow::SweepCase*> mine;
   if (!o.merge)
     for (const auto& c : plan.cases) {
       if (o.case_index >= 0 ? c.index != o.case_index : c.index % rank.size != rank.rank) continue;
@@ -82,9 +82,9 @@ void run_sweep(const SweepOptions& o) {
   }
 
   if (o.partial) {  // --merge --partial: the table of what is finished so far, under its own name
-    const auto missing = validation::write_partial_summary(plan, out);
+    const auto missing = workflow::write_partial_summary(plan, out);
     std::string list;
-    for (std::size_t k = 0; k < missing.size() && k < 20; ++k) list += (k ? " " : "") + validation::case_folder(missing[k]);
+    for (std::size_t k = 0; k < missing.size() && k < 20; ++k) list += (k ? " " : "") + workflow::case_folder(missing[k]);
     if (missing.size() > 20) list += " ...";
     std::printf("merged %zu of %d cases into %s/summary-partial.{csv,json}%s%s\n", plan.cases.size() - missing.size(),
                 total, out.c_str(), missing.empty() ? "" : "; not finished: ", list.c_str());
@@ -92,10 +92,10 @@ void run_sweep(const SweepOptions& o) {
   }
   const int jobs = o.jobs > 0 ? o.jobs
                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / rank.size);
-  const CaseRun run = run_cases(plan, mine, out, o.merge ? 1 : jobs, prefix, !o.merge);
-  const auto missing = validation::write_summary(plan, out);
+  const workflow::CaseRun run = workflow::run_cases(plan, mine, out, o.merge ? 1 : jobs, prefix, !o.merge);
+  const auto missing = workflow::write_summary(plan, out);
   if (missing.empty()) {
-    print_table(plan, out);
+    workflow::print_table(plan, out);
     std::printf("%smerged %d cases into %s/summary.{csv,json}\n", prefix.c_str(), total, out.c_str());
   } else {
     std::printf("%s%zu of %d cases not finished yet (%s); the merged table is written when the last one is\n",
@@ -105,7 +105,7 @@ void run_sweep(const SweepOptions& o) {
     throw std::runtime_error(std::to_string(run.failed.size()) + " case(s) failed; rerun the same command to retry them");
   if (!run.not_at_rest.empty()) {
     std::string list;
-    for (int i : run.not_at_rest) list += " " + validation::case_folder(i);
+    for (int i : run.not_at_rest) list += " " + workflow::case_folder(i);
     throw IncompleteRun(std::to_string(run.not_at_rest.size()) + " case(s) not at rest at run.max_time (converged: " +
                         "false in summary.csv):" + list);
   }

@@ -1,4 +1,4 @@
-#include "deposit_summary.hpp"
+#include "workflow/run_summary.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include "analysis/structure.hpp"
 #include "dem/scene/energy.hpp"
 
-namespace adem::cli {
+namespace adem::workflow {
 
 namespace {
 
@@ -34,7 +34,7 @@ std::string state_digest(const scene::Deposition& dep) {
 
 }  // namespace
 
-nlohmann::json deposit_summary(const scene::Deposition& dep, double wall_time_s, const io::Provenance& prov) {
+nlohmann::json run_summary(const scene::Deposition& dep, double wall_time_s, const io::Provenance& prov) {
   const auto& cfg = dep.config();
   const auto& st = dep.stats();
   const auto contacts = dep.contacts();
@@ -108,7 +108,7 @@ nlohmann::json deposit_summary(const scene::Deposition& dep, double wall_time_s,
   return s;
 }
 
-void print_deposit_summary(const nlohmann::json& s, const std::filesystem::path& dir) {
+void print_run_summary(const nlohmann::json& s, const std::filesystem::path& dir) {
   std::printf("deposited %lld particles (%s), %lld contacts\n", s["particles"].get<long long>(),
               s["converged"].get<bool>() ? "at rest" : "NOT at rest: time limit", s["contacts"].get<long long>());
   if (s.contains("volume_fraction"))
@@ -129,4 +129,4 @@ void print_deposit_summary(const nlohmann::json& s, const std::filesystem::path&
   std::printf("  wrote %s/{packing.h5,packing.xdmf,summary.json}\n", dir.c_str());
 }
 
-}  // namespace adem::cli
+}  // namespace adem::workflow

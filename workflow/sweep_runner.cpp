@@ -1,5 +1,5 @@
 // The process pool of adem sweep and adem figure (sweep_runner.hpp).
-#include "sweep_runner.hpp"
+#include "workflow/sweep_runner.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -11,16 +11,15 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-
-#include "dem/common/error.hpp"
 #include <optional>
 #include <stdexcept>
 
+#include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
 
 extern char** environ;
 
-namespace adem::cli {
+namespace adem::workflow {
 
 namespace fs = std::filesystem;
 
@@ -59,8 +58,8 @@ fs::path self_executable() {
 }
 
 // Starts `adem deposit` for one case with its output in the case folder's deposit.log.
-pid_t start_case(const fs::path& exe, const validation::SweepCase& c, const fs::path& out) {
-  const fs::path dir = validation::case_dir(out, c.index);
+pid_t start_case(const fs::path& exe, const SweepCase& c, const fs::path& out) {
+  const fs::path dir = case_dir(out, c.index);
   fs::create_directories(dir);
   io::write_text_atomically(dir / "case.toml", scene::to_toml(c.config));
   std::vector<std::string> args{exe.string(), "deposit", "--config", (dir / "case.toml").string(),
@@ -89,13 +88,13 @@ std::string last_line(const fs::path& f) {
   return last;
 }
 
-void report_case(const validation::SweepCase& c, const fs::path& out, const std::string& prefix, int done,
+void report_case(const SweepCase& c, const fs::path& out, const std::string& prefix, int done,
                  int total) {
-  std::ifstream in(validation::case_dir(out, c.index) / "summary.json");
+  std::ifstream in(case_dir(out, c.index) / "summary.json");
   nlohmann::json s;
   in >> s;
   std::printf("%s[%d/%d] case %s%s%s seed %lld: phi %.4f  Z %.3f  Ad %.3g  %.1f s%s\n", prefix.c_str(), done, total,
-              validation::case_folder(c.index).c_str(), c.label.empty() ? "" : " ", c.label.c_str(),
+              case_folder(c.index).c_str(), c.label.empty() ? "" : " ", c.label.c_str(),
               static_cast<long long>(c.seed), s.value("volume_fraction", 0.0), s.value("coordination_number", 0.0),
               s.value("adhesion_parameter", 0.0), s.value("wall_time_s", 0.0),
               s.value("converged", true) ? "" : "  NOT at rest (time limit)");
@@ -104,13 +103,13 @@ void report_case(const validation::SweepCase& c, const fs::path& out, const std:
 
 }  // namespace
 
-void print_table(const validation::SweepPlan& plan, const fs::path& out) {
-  const auto rows = validation::merge_rows(plan, out, nullptr);
+void print_table(const SweepPlan& plan, const fs::path& out) {
+  const auto rows = merge_rows(plan, out, nullptr);
   std::printf("%-5s %-8s %5s", "case", "label", "seed");
   for (const auto& k : plan.varied_keys) std::printf(" %24s", k.c_str());
   std::printf(" %9s %7s %6s %8s\n", "Ad", "phi", "Z", "wall s");
   for (const auto& r : rows) {
-    std::printf("%-5s %-8s %5lld", validation::case_folder(r["index"].get<int>()).c_str(),
+    std::printf("%-5s %-8s %5lld", case_folder(r["index"].get<int>()).c_str(),
                 r["label"].get<std::string>().c_str(), static_cast<long long>(r["seed"].get<std::int64_t>()));
     for (const auto& k : plan.varied_keys) std::printf(" %24s", r[k].get<std::string>().c_str());
     std::printf(" %9.3g %7.4f %6.3f %8.1f\n", r.value("adhesion_parameter", 0.0), r.value("volume_fraction", 0.0),
@@ -118,14 +117,14 @@ void print_table(const validation::SweepPlan& plan, const fs::path& out) {
   }
 }
 
-CaseRun run_cases(const validation::SweepPlan& plan, const std::vector<const validation::SweepCase*>& cases,
+CaseRun run_cases(const SweepPlan& plan, const std::vector<const SweepCase*>& cases,
                   const fs::path& out, int jobs, const std::string& prefix, bool announce) {
   CaseRun r;
-  std::vector<const validation::SweepCase*> todo;
+  std::vector<const SweepCase*> todo;
   for (const auto* c : cases) {
-    if (validation::case_finished(out, *c)) {
+    if (case_finished(out, *c)) {
       ++r.finished_before;
-      if (!validation::case_at_rest(out, c->index)) r.not_at_rest.push_back(c->index);
+      if (!case_at_rest(out, c->index)) r.not_at_rest.push_back(c->index);
     } else {
       todo.push_back(c);
     }
@@ -136,7 +135,7 @@ CaseRun run_cases(const validation::SweepPlan& plan, const std::vector<const val
                 jobs == 1 ? "" : "s");
   std::fflush(stdout);
   const fs::path exe = self_executable();
-  std::map<pid_t, const validation::SweepCase*> running;
+  std::map<pid_t, const SweepCase*> running;
   std::size_t next = 0;
   int done = 0;
   while (next < todo.size() || !running.empty()) {
@@ -153,13 +152,13 @@ CaseRun run_cases(const validation::SweepPlan& plan, const std::vector<const val
     running.erase(it);
     ++done;
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    if ((code == 0 || code == exit_incomplete) && validation::case_finished(out, c->index)) {
+    if ((code == 0 || code == exit_incomplete) && case_finished(out, c->index)) {
       report_case(*c, out, prefix, done, static_cast<int>(todo.size()));
       if (code == exit_incomplete) r.not_at_rest.push_back(c->index);
     } else {
       r.failed.push_back(c->index);
-      const fs::path log = validation::case_dir(out, c->index) / "deposit.log";
-      std::fprintf(stderr, "%scase %s failed: %s (log: %s)\n", prefix.c_str(), validation::case_folder(c->index).c_str(),
+      const fs::path log = case_dir(out, c->index) / "deposit.log";
+      std::fprintf(stderr, "%scase %s failed: %s (log: %s)\n", prefix.c_str(), case_folder(c->index).c_str(),
                    last_line(log).c_str(), log.c_str());
     }
   }
@@ -168,4 +167,4 @@ CaseRun run_cases(const validation::SweepPlan& plan, const std::vector<const val
   return r;
 }
 
-}  // namespace adem::cli
+}  // namespace adem::workflow

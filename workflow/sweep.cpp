@@ -1,4 +1,4 @@
-#include "validation/sweep.hpp"
+#include "workflow/sweep.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -14,7 +14,7 @@
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
 
-namespace adem::validation {
+namespace adem::workflow {
 
 namespace fs = std::filesystem;
 
@@ -406,4 +406,4 @@ std::vector<int> write_partial_summary(const SweepPlan& plan, const fs::path& ou
   return missing;
 }
 
-}  // namespace adem::validation
+}  // namespace adem::workflow

@@ -25,7 +25,7 @@
 
 #include "dem/scene/config.hpp"
 
-namespace adem::validation {
+namespace adem::workflow {
 
 struct SweepCase {
   int index = 0;
@@ -73,4 +73,4 @@ std::vector<int> write_partial_summary(const SweepPlan& plan, const std::filesys
 // The CSV text of merged rows (the columns above; numbers with 6 significant digits, wall time with 3).
 std::string rows_csv(const SweepPlan& plan, const nlohmann::json& rows);
 
-}  // namespace adem::validation
+}  // namespace adem::workflow

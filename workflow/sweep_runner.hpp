@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "validation/sweep.hpp"
+#include "workflow/sweep.hpp"
 
-namespace adem::cli {
+namespace adem::workflow {
 
 struct Rank {
   int rank = 0, size = 1;
@@ -28,10 +28,10 @@ struct CaseRun {
 // `prefix`. A failed case is reported (the last line of its log) and the others go on. A case that stopped at its
 // time limit before it came to rest has a result marked converged: false; it is listed in not_at_rest, whether it
 // ran now or before.
-CaseRun run_cases(const validation::SweepPlan& plan, const std::vector<const validation::SweepCase*>& cases,
+CaseRun run_cases(const SweepPlan& plan, const std::vector<const SweepCase*>& cases,
                   const std::filesystem::path& out, int jobs, const std::string& prefix, bool announce = true);
 
 // The merged rows as a fixed-width table on stdout.
-void print_table(const validation::SweepPlan& plan, const std::filesystem::path& out);
+void print_table(const SweepPlan& plan, const std::filesystem::path& out);
 
-}  // namespace adem::cli
+}  // namespace adem::workflow
