@@ -5,6 +5,7 @@
 
 #include "analysis/packing.hpp"
 #include "analysis/scene_packing.hpp"
+#include "analysis/profile.hpp"
 #include "analysis/structure.hpp"
 #include "dem/scene/energy.hpp"
 
@@ -63,6 +64,22 @@ nlohmann::json run_summary(const scene::Deposition& dep, double wall_time_s, con
     s["coordination_number"] = co.mean;
     s["coordination_variance"] = co.variance;
     s["coordination_force_bearing"] = co.force_bearing.mean;
+    // φ and Z by every reading of the slab (docs/analysis.md, "Profiles and the readings of the slab"), flat so
+    // that sweeps merge them as columns: volume_fraction_<reading>, coordination_number_<reading>; a reading a
+    // thin packing does not have is null.
+    const analysis::ProfileAnalysis pa = analysis::analyse_profile(packing, co.per_particle, analysis::default_slab_lo,
+                                                                   analysis::default_slab_hi);
+    for (analysis::Reading r : analysis::all_readings) {
+      const analysis::SlabReading& sr = pa.reading(r);
+      const std::string name = analysis::to_string(r);
+      s["volume_fraction_" + name] = sr.available ? nlohmann::json(sr.phi) : nlohmann::json(nullptr);
+      s["coordination_number_" + name] = sr.available ? nlohmann::json(sr.coordination) : nlohmann::json(nullptr);
+    }
+    const analysis::SlabReading& bulk = pa.reading(analysis::Reading::bulk);
+    s["volume_fraction_bulk_error"] = bulk.available ? nlohmann::json(bulk.phi_error) : nlohmann::json(nullptr);
+    const double d = pa.profile.diameter;
+    s["top_zone_over_d"] = pa.plateau.found ? nlohmann::json(pa.top_zone / d) : nlohmann::json(nullptr);
+    s["surface_height"] = pa.surface.mean;
   }
   s["adhesion_parameter"] = cfg.material.work_of_adhesion /
                             (2.0 * cfg.particle.density * cfg.deposition.velocity * cfg.deposition.velocity * R);
@@ -114,6 +131,12 @@ void print_run_summary(const nlohmann::json& s, const std::filesystem::path& dir
   if (s.contains("volume_fraction"))
     std::printf("  volume fraction %.4f   coordination number %.3f   (Ad = %.3g)\n", s["volume_fraction"].get<double>(),
                 s["coordination_number"].get<double>(), s["adhesion_parameter"].get<double>());
+  if (s.contains("volume_fraction_surface")) {
+    auto val = [&](const char* k) { return s[k].is_number() ? s[k].get<double>() : std::nan(""); };
+    std::printf("  phi by reading: top %.4f  surface %.4f  equivalent %.4f  bulk %.4f +- %.4f  (top zone %.1f d)\n",
+                val("volume_fraction_top"), val("volume_fraction_surface"), val("volume_fraction_equivalent"),
+                val("volume_fraction_bulk"), val("volume_fraction_bulk_error"), val("top_zone_over_d"));
+  }
   const auto& w = s["work"];
   std::printf("  %lld steps of %.3g s, %.3g s simulated, wall %.2f s\n", s["steps"].get<long long>(),
               s["time_step_s"].get<double>(), s["simulated_time_s"].get<double>(), s["wall_time_s"].get<double>());

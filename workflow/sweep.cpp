@@ -20,6 +20,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The run summary's φ and Z by every reading of the slab (workflow/run_summary.hpp), merged as columns after the
+// others.
+constexpr const char* reading_columns[] = {
+    "volume_fraction_top", "volume_fraction_surface", "volume_fraction_equivalent", "volume_fraction_bulk",
+    "volume_fraction_bulk_error", "coordination_number_top", "coordination_number_surface",
+    "coordination_number_equivalent", "coordination_number_bulk", "top_zone_over_d"};
+
+
 std::string shortest(double x) {
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, x);
@@ -351,6 +359,7 @@ nlohmann::json merge_rows(const SweepPlan& plan, const fs::path& out, std::vecto
     for (const char* k : {"adhesion_parameter", "volume_fraction", "coordination_number", "coordination_variance",
                           "coordination_force_bearing", "converged", "wall_time_s", "steps"})
       r[k] = s.value(k, nlohmann::json());
+    for (const char* k : reading_columns) r[k] = s.value(k, nlohmann::json());  // (null: an older or thin case)
     r["skip_factor"] = s.contains("work") ? s["work"].value("skip_factor", 0.0) : 0.0;
     r["dir"] = fs::relative(case_dir(out, c.index), out).string();
     rows.push_back(std::move(r));
@@ -363,7 +372,9 @@ std::string rows_csv(const SweepPlan& plan, const nlohmann::json& rows) {
   o << "index,label,seed";
   for (const auto& k : plan.varied_keys) o << ',' << k;
   o << ",adhesion_parameter,volume_fraction,coordination_number,coordination_variance,coordination_force_bearing,"
-       "converged,wall_time_s,steps,skip_factor\n";
+       "converged,wall_time_s,steps,skip_factor";
+  for (const char* k : reading_columns) o << ',' << k;
+  o << '\n';
   auto num = [](const nlohmann::json& v, int digits) {
     if (!v.is_number()) return std::string();
     char buf[32];
@@ -384,7 +395,9 @@ std::string rows_csv(const SweepPlan& plan, const nlohmann::json& rows) {
       << num(r["coordination_force_bearing"], 6) << ','
       << (r["converged"].is_boolean() ? (r["converged"].get<bool>() ? "true" : "false") : "") << ','
       << fixed3(r["wall_time_s"]) << ',' << (r["steps"].is_number() ? r["steps"].dump() : "") << ','
-      << num(r["skip_factor"], 6) << '\n';
+      << num(r["skip_factor"], 6);
+    for (const char* k : reading_columns) o << ',' << (r.contains(k) ? num(r[k], 6) : std::string());
+    o << '\n';
   }
   return o.str();
 }
