@@ -15,20 +15,8 @@ void add_pair_options(CLI::App& cmd, PairOptions& o) {
   cmd.add_option("--density", s.sphere_i.density, "Particle density [kg/m^3]")->capture_default_str();
   cmd.add_option("--density-2", s.sphere_j.density, "Density of the second sphere [kg/m^3] (default: --density)");
   cmd.add_flag("--plane", s.plane, "Sphere against the plane z = 0 (same material) instead of two spheres");
-  cmd.add_option("--youngs-modulus", m.youngs_modulus, "Young's modulus E [Pa] (assumed default)")->capture_default_str();
-  cmd.add_option("--poisson-ratio", m.poisson_ratio, "Poisson ratio (assumed default)")->capture_default_str();
-  cmd.add_option("--restitution", m.restitution, "Normal restitution coefficient e in [0, 1]")->capture_default_str();
-  cmd.add_option("--work-of-adhesion", m.work_of_adhesion, "Work of adhesion w = 2*gamma [J/m^2]")->capture_default_str();
-  cmd.add_option("--friction", m.friction, "Sliding friction coefficient mu_f")->capture_default_str();
-  cmd.add_option("--critical-rolling-angle", m.critical_rolling_angle, "theta_crit: xi_crit = theta_crit*R")
-      ->capture_default_str();
-  cmd.add_option("--critical-rolling-length", m.critical_rolling_length, "Fixed xi_crit [m] (overrides the angle)");
-  cmd.add_option("--twisting-limit-factor", m.twisting_limit_factor, "c in M_t,crit = c*a*F_crit (paper: 3pi/16)")
-      ->capture_default_str();
-  cmd.add_option("--rolling-damping", m.rolling_damping, "Damping ratio of the rolling dashpot (0 = none, 1 = critical)")
-      ->capture_default_str();
-  cmd.add_option("--twisting-damping", m.twisting_damping, "Damping-ratio floor of the twisting dashpot (0 = Marshall)")
-      ->capture_default_str();
+  for (const contact::MaterialField& f : contact::material_fields)  // the material's one list (material.hpp)
+    cmd.add_option(option_name(f.name), m.*f.member, f.help)->capture_default_str();
   cmd.add_option("--time-step-fraction", s.time_step_fraction, "dt = fraction * shortest contact period")
       ->capture_default_str();
   s.sphere_j.radius = 0.0;   // 0 = same as sphere i
@@ -65,16 +53,7 @@ nlohmann::json to_json(const twobody::PairSetup& s) {
     j["radius_2"] = s.sphere_j.radius;
     j["density_2"] = s.sphere_j.density;
   }
-  j["youngs_modulus"] = m.youngs_modulus;
-  j["poisson_ratio"] = m.poisson_ratio;
-  j["restitution"] = m.restitution;
-  j["work_of_adhesion"] = m.work_of_adhesion;
-  j["friction"] = m.friction;
-  j["critical_rolling_angle"] = m.critical_rolling_angle;
-  j["critical_rolling_length"] = m.critical_rolling_length;
-  j["twisting_limit_factor"] = m.twisting_limit_factor;
-  j["rolling_damping"] = m.rolling_damping;
-  j["twisting_damping"] = m.twisting_damping;
+  for (const contact::MaterialField& f : contact::material_fields) j[f.name] = m.*f.member;
   j["time_step_fraction"] = s.time_step_fraction;
   return j;
 }

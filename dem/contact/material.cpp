@@ -13,17 +13,18 @@ NormalModel parse_normal_model(const std::string& key, const std::string& name) 
 const char* to_string(NormalModel m) { return m == NormalModel::jkr ? "jkr" : "hertz"; }
 
 void validate(const Material& m) {
-  check::positive("material.youngs_modulus", m.youngs_modulus, "Pa");
-  // σ < 0.5 keeps the effective moduli finite and positive; auxetic materials (σ < 0) are allowed.
-  check::in_range("material.poisson_ratio", m.poisson_ratio, -1.0, 0.5, true, true);
-  check::in_range("material.restitution", m.restitution, 0.0, 1.0);
-  check::non_negative("material.work_of_adhesion", m.work_of_adhesion, "J/m^2");
-  check::non_negative("material.friction", m.friction);
-  check::in_range("material.critical_rolling_angle", m.critical_rolling_angle, 0.0, 1.0, true, false);
-  check::non_negative("material.critical_rolling_length", m.critical_rolling_length, "m");
-  check::non_negative("material.twisting_limit_factor", m.twisting_limit_factor);
-  check::non_negative("material.rolling_damping", m.rolling_damping);
-  check::non_negative("material.twisting_damping", m.twisting_damping);
+  for (const MaterialField& f : material_fields) {
+    const std::string key = std::string("material.") + f.name;
+    const double v = m.*f.member;
+    switch (f.range) {
+      case MaterialField::Range::positive: check::positive(key, v, f.unit); break;
+      case MaterialField::Range::non_negative: check::non_negative(key, v, f.unit); break;
+      case MaterialField::Range::unit_interval: check::in_range(key, v, 0.0, 1.0); break;
+      // σ < 0.5 keeps the effective moduli finite and positive; auxetic materials (σ < 0) are allowed.
+      case MaterialField::Range::poisson: check::in_range(key, v, -1.0, 0.5, true, true); break;
+      case MaterialField::Range::angle: check::in_range(key, v, 0.0, 1.0, true, false); break;
+    }
+  }
 }
 
 void validate(const Sphere& s) {

@@ -104,7 +104,7 @@ struct ContactLaw {
     if (!s.slipping) out.sliding_damping_force = -eta_N * k.v_slip;
 
     // 5. rolling
-    const double k_r = rolling::stiffness(nr.F_C, nr.a_over_a0);
+    const double k_r = rolling_stiffness(pc, nr.F_C, nr.a_over_a0, nr.F_ne);
     const double eta_R = rolling::damping_coefficient(pc.rolling_damping, pc.I_eff, k_r, pc.R);
     const auto r = rolling::torque(k_r, eta_R, pc.xi_crit, pc.R, k.n, k.omega_rel, h.rolling_spring, dt);
     out.rolling_torque = r.torque;
@@ -129,6 +129,11 @@ struct ContactLaw {
     return out;
   }
 
+  // k_r = 4·F_C·(a/a0)^(3/2) + μ_r·R·F_ne⁺/ξ_crit (rolling.hpp); x = a/a0.
+  static double rolling_stiffness(const PairConstants& pc, double F_C, double x, double F_ne) {
+    return rolling::stiffness(F_C, x) + rolling::friction_stiffness(pc.rolling_friction, pc.R, F_ne, pc.xi_crit);
+  }
+
   // k_Q = ½·k_T·a² (twisting.hpp).
   static double twisting_stiffness(double k_T, double a) { return 0.5 * k_T * a * a; }
 
@@ -142,7 +147,7 @@ struct ContactLaw {
     const double k_T = sliding::stiffness(pc.G, nr.a);
     e.normal = Normal::energy(pc, d);
     e.sliding = 0.5 * k_T * h.sliding_spring.squaredNorm();
-    e.rolling = 0.5 * rolling::stiffness(nr.F_C, nr.a_over_a0) / pc.R * h.rolling_spring.squaredNorm();
+    e.rolling = 0.5 * rolling_stiffness(pc, nr.F_C, nr.a_over_a0, nr.F_ne) / pc.R * h.rolling_spring.squaredNorm();
     e.twisting = 0.5 * twisting_stiffness(k_T, nr.a) * h.twisting_angle * h.twisting_angle;
     return e;
   }
@@ -175,7 +180,14 @@ struct ContactLaw {
       a0_prev = x0_prev * pc.a0;
     }
     const double kT1 = sliding::stiffness(pc.G, a1), kT0 = sliding::stiffness(pc.G, a0_prev);
-    const double kr1 = rolling::stiffness(pc.F_C, x1) / pc.R, kr0 = rolling::stiffness(pc.F_C, x0_prev) / pc.R;
+    // (the rolling-friction part at F_ne of both evaluations: the previous one's from the same x0_prev, or δ0)
+    double F_ne0 = 0.0;
+    if (pc.rolling_friction > 0.0) {
+      if constexpr (std::is_same_v<Normal, HertzNormal>) F_ne0 = hertz::force(pc.R, pc.E, std::max(k.delta - k.delta_rate * dt, 0.0));
+      else F_ne0 = pc.F_C * jkr::force_ratio(x0_prev);
+    }
+    const double kr1 = rolling_stiffness(pc, pc.F_C, x1, cf.elastic_normal_force) / pc.R;
+    const double kr0 = rolling_stiffness(pc, pc.F_C, x0_prev, F_ne0) / pc.R;
     const double kQ1 = twisting_stiffness(kT1, a1), kQ0 = twisting_stiffness(kT0, a0_prev);
     auto split = [](double k0, double k1, const auto& q0, const auto& q1, const auto& dq, bool limited,
                     double& stiffening, double& limit) {
@@ -231,7 +243,8 @@ struct ContactLaw {
     const Vec3 xi_r = rotate_into_tangent_plane(h.rolling_spring, k.n), dq_r = -dt * pc.R * k.omega_rel.cross(k.n);
     const double phi = h.twisting_angle, dq_t = dt * k.omega_rel.dot(k.n);
     e.sliding = 0.5 * k_T * (xi_s.squaredNorm() + xi_s.dot(dq_s));
-    e.rolling = 0.5 * rolling::stiffness(last.F_C, last.a_over_a0) / pc.R * (xi_r.squaredNorm() + xi_r.dot(dq_r));
+    e.rolling = 0.5 * rolling_stiffness(pc, last.F_C, last.a_over_a0, last.F_ne) / pc.R *
+                (xi_r.squaredNorm() + xi_r.dot(dq_r));
     e.twisting = 0.5 * twisting_stiffness(k_T, last.a) * (phi * phi + phi * dq_t);
     return e;
   }

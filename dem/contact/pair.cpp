@@ -20,6 +20,7 @@ void fill_material(PairConstants& pc, const Material& m) {
   }
   pc.alpha = damping::alpha(m.restitution);
   pc.rolling_damping = m.rolling_damping;
+  pc.rolling_friction = m.rolling_friction;
   pc.twisting_damping = m.twisting_damping;
   pc.friction = m.friction;
   pc.xi_crit = m.critical_rolling_length > 0.0 ? m.critical_rolling_length : m.critical_rolling_angle * pc.R;

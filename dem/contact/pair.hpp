@@ -35,6 +35,7 @@ struct PairConstants {
   // Dissipation.
   double alpha = 0.0;            // α(e) of the normal dashpot
   double rolling_damping = 0.0;  // damping ratio ζ_R of the rolling dashpot
+  double rolling_friction = 0.0; // μ_r: the load part of the rolling yield, μ_r·R·F_ne (rolling.hpp)
   double twisting_damping = 0.0; // damping ratio ζ_Q floor of the twisting dashpot
   // Resistance limits.
   double friction = 0.0;               // μ_f

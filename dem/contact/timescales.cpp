@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "dem/contact/damping.hpp"
+#include "dem/contact/hertz.hpp"
 #include "dem/contact/rolling.hpp"
 #include "dem/contact/sliding.hpp"
 #include "dem/contact/twisting.hpp"
@@ -55,7 +56,11 @@ TimeScales time_scales(const PairConstants& pc, NormalModel model, double impact
   const double inv_mt = pc.inv_m_i + pc.inv_m_j + lever_i * lever_i * pc.inv_I_i + lever_j * lever_j * pc.inv_I_j;
   const double k_T = sliding::stiffness(pc.G, a_max);
   ts.sliding = period(1.0 / inv_mt, k_T);
-  const double k_r = adhesive ? rolling::stiffness(pc.F_C, a_max / pc.a0) : 0.0;
+  // The rolling spring at the impact's peak: the paper's adhesive part at a_max and the rolling-friction part at
+  // the Hertz force of δ_max (rolling.hpp).
+  const double k_r = (adhesive ? rolling::stiffness(pc.F_C, a_max / pc.a0) : 0.0) +
+                     rolling::friction_stiffness(pc.rolling_friction, pc.R, hertz::force(pc.R, pc.E, delta_max),
+                                                 pc.xi_crit);
   ts.rolling = period(pc.I_eff, k_r * pc.R);
   ts.twisting = period(pc.I_eff, 0.5 * k_T * a_max * a_max);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dem/contact/hertz.hpp"
 #include "dem/contact/jkr.hpp"
 #include "dem/contact/rolling.hpp"
 #include "dem/contact/sliding.hpp"
@@ -11,19 +12,30 @@
 namespace adem::core {
 
 double SleepRule::settled_speed(const contact::PairConstants& pp, const contact::PairConstants& pw,
-                                double energy_fraction, double mass, double fallback) {
+                                double energy_fraction, double mass, double gravity) {
   double e_min = std::numeric_limits<double>::infinity();
+  auto consider = [&](double e) {
+    if (e > 0.0) e_min = std::min(e_min, e);
+  };
+  const double weight = mass * gravity;
   for (const auto* pc : {&pp, &pw}) {
-    if (pc->F_C <= 0.0) continue;
-    const double W = contact::jkr::hysteresis_energy_ratio() * pc->F_C * pc->delta_C;
-    const double k_r = contact::rolling::stiffness(pc->F_C, 1.0);
-    const double roll = 0.5 * k_r * pc->xi_crit * pc->xi_crit / pc->R;
-    const double F_crit = contact::sliding::critical_force(pc->friction, 0.0, pc->F_C);
-    const double slide = F_crit * F_crit / (2.0 * contact::sliding::stiffness(pc->G, pc->a0));
-    for (double e : {W, roll, slide})
-      if (e > 0.0) e_min = std::min(e_min, e);
+    if (pc->F_C > 0.0) {
+      consider(contact::jkr::hysteresis_energy_ratio() * pc->F_C * pc->delta_C);
+      const double k_r = contact::rolling::stiffness(pc->F_C, 1.0);
+      consider(0.5 * k_r * pc->xi_crit * pc->xi_crit / pc->R);
+      const double F_crit = contact::sliding::critical_force(pc->friction, 0.0, pc->F_C);
+      consider(F_crit * F_crit / (2.0 * contact::sliding::stiffness(pc->G, pc->a0)));
+      continue;
+    }
+    // Hertz under the weight: W = (4/3) E √R δ_W^(3/2).
+    const double delta_W = std::pow(3.0 * weight / (4.0 * pc->E * std::sqrt(pc->R)), 2.0 / 3.0);
+    const double a_W = contact::hertz::contact_radius(pc->R, delta_W);
+    consider(0.4 * weight * delta_W);
+    const double F_crit = contact::sliding::critical_force(pc->friction, weight, 0.0);
+    consider(F_crit * F_crit / (2.0 * contact::sliding::stiffness(pc->G, a_W)));
+    const double k_mu = contact::rolling::friction_stiffness(pc->rolling_friction, pc->R, weight, pc->xi_crit);
+    consider(0.5 * k_mu * pc->xi_crit * pc->xi_crit / pc->R);
   }
-  if (!std::isfinite(e_min)) return fallback;
   return std::sqrt(2.0 * energy_fraction * e_min / mass);
 }
 

@@ -26,12 +26,15 @@ struct SleepRule {
   double wake_force = 0.0;  // F_w [N]
 
   // The speed below which a particle counts as settled: its kinetic energy is `energy_fraction` of the smallest
-  // energy that would make a contact yield — break the JKR neck (W = 0.9355 F_C δ_C), roll plastically
-  // (½ k_r ξ_crit²/R = 2 F_C θ_crit² R at a = a0) or slide (F_crit²/(2k_T) at zero load, F_crit = 2μF_C) — for
-  // the particle–particle and the floor contacts. Such a particle cannot change the contact network by itself.
-  // Without adhesion these vanish and `fallback` is used. mass [kg] of a particle.
+  // energy that would make a contact yield, for the particle–particle and the floor contacts; such a particle
+  // cannot change the contact network by itself. With adhesion, at zero load: break the JKR neck
+  // (W = 0.9355 F_C δ_C), roll plastically (½ k_r ξ_crit²/R = 2 F_C θ_crit² R at a = a0) or slide
+  // (F_crit²/(2k_T), F_crit = 2μF_C). Without adhesion these vanish, and the contact's energies under the
+  // particle's weight W = m g are used (the law in use has no F_C; its forces do): the Hertz energy that lifts it
+  // off, U = (2/5)·W·δ_W, sliding F_crit²/(2k_T) with F_crit = μW, and plastic rolling ½k_r ξ_crit²/R with the
+  // rolling-friction stiffness at W (rolling.hpp; none without rolling friction). mass [kg], gravity g [m/s²].
   static double settled_speed(const contact::PairConstants& pp, const contact::PairConstants& pw,
-                              double energy_fraction, double mass, double fallback);
+                              double energy_fraction, double mass, double gravity);
 };
 
 // Why sleepers woke, and how far each moved between a wake-up and its next sleep (docs/deposition.md, "Wake-ups").

@@ -33,20 +33,14 @@ std::vector<Key> keys(SceneConfig& c) {
   auto& m = c.material;
   auto& d = c.deposition;
   auto& r = c.run;
-  return {
+  std::vector<Key> out{
       {"contact.model", &c.model, "normal contact model: jkr | hertz"},
       {"particle.radius", &c.particle.radius, "particle radius r_p [m]"},
       {"particle.density", &c.particle.density, "particle density rho_p [kg/m^3]"},
-      {"material.youngs_modulus", &m.youngs_modulus, "Young's modulus E [Pa] (assumed default 1e8)"},
-      {"material.poisson_ratio", &m.poisson_ratio, "Poisson ratio (assumed default 0.33)"},
-      {"material.restitution", &m.restitution, "normal restitution e in [0, 1] (assumed default 0.5)"},
-      {"material.work_of_adhesion", &m.work_of_adhesion, "work of adhesion w = 2 gamma [J/m^2]"},
-      {"material.friction", &m.friction, "sliding friction coefficient mu_f"},
-      {"material.critical_rolling_angle", &m.critical_rolling_angle, "theta_crit, xi_crit = theta_crit R"},
-      {"material.critical_rolling_length", &m.critical_rolling_length, "fixed xi_crit [m]; 0 = use the angle"},
-      {"material.twisting_limit_factor", &m.twisting_limit_factor, "c in M_t,crit = c a F_crit (paper 3pi/16)"},
-      {"material.rolling_damping", &m.rolling_damping, "damping ratio of the rolling dashpot (0 = none, 1 = critical)"},
-      {"material.twisting_damping", &m.twisting_damping, "damping-ratio floor of the twisting dashpot (0 = Marshall)"},
+  };
+  for (const contact::MaterialField& f : contact::material_fields)  // the material's one list (material.hpp)
+    out.push_back({std::string("material.") + f.name, &(m.*f.member), f.help});
+  std::vector<Key> rest{
       {"deposition.count", &d.count, "number of particles N"},
       {"deposition.velocity", &d.velocity, "release velocity U0 [m/s], downward"},
       {"deposition.box_length", &d.box_length, "periodic box side L [m]; 0 = 20 r_p"},
@@ -77,6 +71,8 @@ std::vector<Key> keys(SceneConfig& c) {
       {"run.stiffness_reduction", &r.stiffness_reduction,
        "k >= 1: run E/k with w/k^0.4, mu_f, xi_crit x k^0.4, twisting factor / k^0.2 (docs/parameters.md); 1 = off"},
   };
+  out.insert(out.end(), rest.begin(), rest.end());
+  return out;
 }
 
 const Key* find(const std::vector<Key>& ks, const std::string& name) {
@@ -208,6 +204,15 @@ void resolve(SceneConfig& cfg) {
     throw InputError("deposition.box_length", "must be >= 4 r_p (" + check::format_value(4.0 * rp) + " m), got " +
                                                   check::format_value(d.box_length));
   if (d.release_height == 0.0) d.release_height = 4.0 * d.box_length;
+  // Without adhesion the paper's rolling resistance (∝ F_C) vanishes: a sphere set rolling on the floor rolls for
+  // ever, and a sequential deposition, which waits for rest before each release, never goes on (docs/physics.md,
+  // "Rolling friction").
+  const bool adhesive = cfg.normal_model() == contact::NormalModel::jkr && cfg.material.work_of_adhesion > 0.0;
+  if (!adhesive && cfg.material.rolling_friction == 0.0 && cfg.release_mode() == ReleaseMode::sequential)
+    throw InputError("material.rolling_friction",
+                     "must be > 0 in a sequential deposition without adhesion (the paper's rolling resistance scales "
+                     "with F_C = 0, and a sphere rolling on the floor never comes to rest; e.g. 0.05), or use "
+                     "deposition.mode = stream");
   // Stream mode default: one release per time the column of fresh particles advances by one diameter at U0 over
   // the box area, i.e. a volume flux of about one particle per (L² · 2r_p) per (2r_p/U0).
   if (d.release_period == 0.0) d.release_period = 2.0 * rp / d.velocity;

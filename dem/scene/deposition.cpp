@@ -69,7 +69,7 @@ struct Deposition::Setup {
     const double mass = cfg.particle.mass();
     sleep.speed = cfg.run.sleep_velocity > 0.0
                       ? cfg.run.sleep_velocity
-                      : core::SleepRule::settled_speed(pp, pw, cfg.run.sleep_energy_fraction, mass, 1e-3 * d.velocity);
+                      : core::SleepRule::settled_speed(pp, pw, cfg.run.sleep_energy_fraction, mass, g);
     sleep.quiet_time = cfg.run.sleep_time > 0.0 ? cfg.run.sleep_time : cfg.run.sleep_periods * ts.slowest_ringing;
     const double weight = mass * g;
     sleep.wake_force = cfg.run.wake_force_fraction * std::max(pp.F_C, weight);

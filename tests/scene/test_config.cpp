@@ -94,6 +94,21 @@ TEST_CASE("bad keys and values give one error naming the key and the range", "[c
   apply_override(c, "deposition.gravity=0");
   CHECK(error_of([&] { resolve(c); }) == "deposition.gravity: must be > 0 m/s^2, got 0");
   c = SceneConfig{};
+  apply_override(c, "material.rolling_friction=-0.1");
+  CHECK(error_of([&] { resolve(c); }) == "material.rolling_friction: must be >= 0, got -0.1");
+  // Without adhesion a sequential deposition needs rolling friction (a sphere on the floor rolls for ever without
+  // it); a stream, or rolling friction, or adhesion, is accepted.
+  for (const char* no_adhesion : {"material.work_of_adhesion=0", "contact.model=hertz"}) {
+    c = SceneConfig{};
+    apply_override(c, no_adhesion);
+    CHECK(error_of([&] { resolve(c); }).rfind("material.rolling_friction: must be > 0 in a sequential deposition", 0) == 0);
+    SceneConfig stream = c, rolling = c;
+    apply_override(stream, "deposition.mode=stream");
+    apply_override(rolling, "material.rolling_friction=0.05");
+    CHECK_NOTHROW(resolve(stream));
+    CHECK_NOTHROW(resolve(rolling));
+  }
+  c = SceneConfig{};
   CHECK(error_of([&] { apply_override(c, "novalue"); }).rfind("set: expects key=value", 0) == 0);
   const auto bad = write("adem_scene_bad.toml", "[deposition]\ncount = 10\nspeed = 3\n");
   c = SceneConfig{};
@@ -189,6 +204,7 @@ TEST_CASE("the scene's other groups: omega/(E R) and the weight number", "[confi
   CHECK(weight_number(small) == Approx(b / 25.0 * (0.01 * 5e-6) / 1e-7).epsilon(1e-12));
   SceneConfig hertz;
   apply_override(hertz, "material.work_of_adhesion=0");
+  apply_override(hertz, "material.rolling_friction=0.05");  // (rolling friction has no zero-load yield either)
   resolve(hertz);
   CHECK(std::isinf(weight_number(hertz)));
 }

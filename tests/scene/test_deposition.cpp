@@ -143,7 +143,7 @@ TEST_CASE("stream mode deposits everything and comes to rest", "[deposition]") {
   resolve(c);
   Deposition d(c);
   CHECK(d.run());
-  CHECK(d.released() == 20);
+  CHECK(d.released() == 40);
 }
 
 TEST_CASE("a time step above the stability limit is refused", "[deposition]") {
@@ -234,4 +234,34 @@ TEST_CASE("similar scenes give the same packing in units of r_p: Ad, omega/(E R)
     apart = std::max(apart, (a.particles().x[i] / 1e-5 - c.particles().x[i] / 5e-5).norm());
   INFO("at 9.81 m/s²: " << apart);
   CHECK(apart > 1e-3);
+}
+
+TEST_CASE("a non-adhesive (Hertz) deposition comes to rest, with sleep thresholds from the Hertz law", "[deposition]") {
+  // The paper's law without adhesion has no F_C and no rolling resistance: spheres set rolling on the floor roll
+  // until they jam, which 40 spheres on a floor of 5 x 5 diameters cannot; with rolling friction they stop
+  // (docs/physics.md, "Rolling friction"). Stream release: a sequential one waits ~0.5 s of simulated time per
+  // sphere for its spin about the contact normal to die down (docs/deposition.md).
+  SceneConfig c;
+  for (const char* s : {"contact.model=hertz", "material.work_of_adhesion=0", "particle.radius=5e-5",
+                        "deposition.velocity=1", "deposition.count=40", "deposition.box_length=5e-4",
+                        "deposition.mode=stream", "material.rolling_friction=0.05"})
+    apply_override(c, s);
+  resolve(c);
+  Deposition d(c);
+  REQUIRE(d.run());
+  CHECK(d.released() == 40);
+  // No tension without adhesion: every contact force is repulsive.
+  const auto contacts = d.contacts();
+  REQUIRE(!contacts.empty());
+  for (const auto& k : contacts) CHECK(k.elastic_normal_force >= 0.0);
+  // The sleep speed comes from the Hertz energies under the particle's weight W = m g (sleep.hpp), far below the
+  // 1e-3 U0 the JKR energies' absence once fell back to: (2/5) W δ_W is ~1e-17 J for 50 um at E = 1e8 Pa.
+  const double m = c.particle.mass(), W = m * c.deposition.gravity;
+  const contact::PairConstants pp = contact::make_pair(c.material, c.particle, c.particle);
+  const double delta_W = std::pow(3.0 * W / (4.0 * pp.E * std::sqrt(pp.R)), 2.0 / 3.0);
+  const double lift = 0.4 * W * delta_W;
+  CHECK(d.sleep_rule().speed <= std::sqrt(2.0 * c.run.sleep_energy_fraction * lift / m) * (1.0 + 1e-12));
+  CHECK(d.sleep_rule().speed > 0.0);
+  CHECK(d.sleep_rule().speed < 1e-3 * c.deposition.velocity);
+  CHECK(d.sleep_rule().wake_force == Approx(c.run.wake_force_fraction * W).epsilon(1e-12));
 }
