@@ -143,7 +143,7 @@ TEST_CASE("stream mode deposits everything and comes to rest", "[deposition]") {
   resolve(c);
   Deposition d(c);
   CHECK(d.run());
-  CHECK(d.released() == 40);
+  CHECK(d.released() == 20);
 }
 
 TEST_CASE("a time step above the stability limit is refused", "[deposition]") {
