@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/paper.hpp"
+
 namespace adem::analysis::calibration {
 
 // One deposition: its unstated parameters and the measured packing.
@@ -50,8 +52,8 @@ struct Surrogate {
 Surrogate fit(const std::vector<Sample>& samples);
 
 struct Target {
-  double volume_fraction = 0.155;  // Table 1, row 1 (= Table 3, case a)
-  double coordination = 2.24;
+  double volume_fraction = paper::table1[0].volume_fraction;  // Table 1, row 1 (= Table 3, case a)
+  double coordination = paper::table1[0].coordination;
   double phi_scale = 0.01;
   double Z_scale = 0.1;
 };

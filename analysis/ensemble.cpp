@@ -4,8 +4,10 @@
 #include <fstream>
 
 #include "analysis/least_squares.hpp"
+#include "analysis/paper.hpp"
 #include "dem/common/check.hpp"
 #include "dem/common/error.hpp"
+#include "dem/scene/config.hpp"
 
 namespace adem::analysis {
 
@@ -59,8 +61,7 @@ const char* to_string(Regime r) {
 }
 
 double adhesion_parameter(double work_of_adhesion, double density, double velocity, double radius) {
-  const double R = 0.5 * radius;  // effective radius of two equal spheres
-  return work_of_adhesion / (2.0 * density * velocity * velocity * R);
+  return scene::adhesion_parameter(work_of_adhesion, density, velocity, radius);
 }
 
 std::optional<double> adhesion_from_parameters(const json& j) {
@@ -120,7 +121,7 @@ PhiFit fit_volume_fraction(const std::vector<EnsembleRun>& runs, const EnsembleO
     return f;
   }
   // Start: straight line through log(φ_RCP - φ) vs log Ad for the points below φ_RCP.
-  const double rcp0 = o.phi_rcp.value_or(0.64);
+  const double rcp0 = o.phi_rcp.value_or(paper::phi_rcp);
   double sx = 0, sy = 0, sxx = 0, sxy = 0, m = 0;
   for (std::size_t k = 0; k < ad.size(); ++k) {
     const double dphi = rcp0 - phi[k];

@@ -42,7 +42,7 @@ Problem make_problem(const twobody::PairSetup& s, double direction, Lever lever,
   check::in_range("direction", direction, -pi / 2.0, pi / 2.0);
   Problem p;
   p.pc = twobody::pair_constants(s);
-  p.adhesive = s.model == contact::NormalModel::jkr && s.material.work_of_adhesion > 0.0;
+  p.adhesive = contact::adhesive(s.model, s.material);
   if (!p.adhesive) {  // Hertz: the ω → 0 limit, no adhesion scales (pair constants carry them whenever ω > 0)
     p.pc.F_C = 0.0;
     p.pc.a0 = 0.0;

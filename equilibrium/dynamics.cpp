@@ -20,7 +20,7 @@ DemOutcome run_dem(const twobody::PairSetup& s0, Mechanism mech, double theta, d
   twobody::PairSetup s = s0;
   if (mech == Mechanism::rolling) s.material.friction = o.rolling_friction;
   twobody::validate(s);
-  if (s.model != contact::NormalModel::jkr || !(s.material.work_of_adhesion > 0.0))
+  if (!contact::adhesive(s.model, s.material))
     throw InputError("model", "the dynamic check needs the jkr model with work of adhesion > 0");
   check::in_range("theta", theta, 0.0, pi / 2.0);
   check::non_negative("force", force, "N");

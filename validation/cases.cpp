@@ -4,6 +4,7 @@
 #include <random>
 
 #include "analysis/forces.hpp"
+#include "analysis/paper.hpp"
 #include "dem/contact/hertz.hpp"
 #include "dem/contact/jkr.hpp"
 #include "dem/twobody/experiments.hpp"
@@ -169,9 +170,10 @@ std::vector<Check> equilibrium_dem(bool quick) {
 }
 
 std::vector<Check> statistics(bool quick) {
-  // f drawn from a density ∝ f^θ e^(-βf) (a gamma distribution with shape θ + 1 and rate β).
+  // f drawn from a density ∝ f^θ e^(-βf) (a gamma distribution with shape θ + 1 and rate β), at the paper's normal
+  // exponents.
   std::vector<Check> c;
-  const double theta = 0.879, beta = 0.839;
+  const double theta = analysis::paper::theta_normal, beta = analysis::paper::beta_normal;
   std::mt19937_64 rng(2024);
   std::gamma_distribution<double> g(theta + 1.0, 1.0 / beta);
   std::vector<double> f(quick ? 100000 : 400000);

@@ -12,6 +12,7 @@
 #include <future>
 #include <string>
 
+#include "analysis/paper.hpp"
 #include "analysis/scene_packing.hpp"
 #include "analysis/structure.hpp"
 #include "dem/common/check.hpp"
@@ -38,7 +39,7 @@ struct Result {
 
 // Ad = ω / (2 ρ_p U0² R), R = r_p / 2  →  U0 = sqrt(ω / (2 ρ_p R Ad)).
 double velocity_for(double ad, double radius, double omega, double density) {
-  return std::sqrt(omega / (2.0 * density * 0.5 * radius * ad));
+  return scene::velocity_for_adhesion(ad, omega, density, radius);
 }
 
 Result deposit(const Run& r) {
@@ -58,7 +59,7 @@ Result deposit(const Run& r) {
   const auto p = analysis::packing_of(dep);
   out.phi = analysis::slab_volume_fraction(p);
   out.z = analysis::coordination(p).mean;
-  out.ad = r.work_of_adhesion / (2.0 * cfg.particle.density * r.velocity * r.velocity * 0.5 * r.radius);
+  out.ad = scene::adhesion_parameter(cfg);
   return out;
 }
 
@@ -199,8 +200,7 @@ std::vector<Check> paper_tables(bool quick) {
       runs.push_back({"L40", r, 0.5, 0.03, 4 * n, 40.0 * r});
     }
     const auto res = deposit_all(runs);
-    const double paper_phi[] = {0.155, 0.157, 0.265, 0.270, 0.372, 0.375};
-    const double paper_z[] = {2.24, 2.25, 2.80, 2.76, 3.18, 3.19};
+    const auto& t1 = analysis::paper::table1;  // in the order of the runs: r_p 1, 5, 10 um, each at L 20 then 40
     const char* rows[] = {"r_p 1 um", "r_p 5 um", "r_p 10 um"};
     for (std::size_t k = 0; k < 3; ++k) {
       c.push_back(absolute(std::string("Table 1 ") + rows[k] + ": phi(L 40) - phi(L 20)", 0.0,
@@ -208,20 +208,26 @@ std::vector<Check> paper_tables(bool quick) {
                            "paper's difference <= 0.005; one seed each, seed sd ~0.01"));
       for (std::size_t l = 0; l < 2; ++l) {
         const std::string row = std::string("Table 1 ") + rows[k] + (l ? ", L 40" : ", L 20");
-        c.push_back(absolute(row + ": phi", paper_phi[2 * k + l], res[2 * k + l].phi, 0.03, "paper value +- 0.03"));
-        c.push_back(absolute(row + ": Z", paper_z[2 * k + l], res[2 * k + l].z, 0.2, "paper value +- 0.2"));
+        c.push_back(absolute(row + ": phi", t1[2 * k + l].volume_fraction, res[2 * k + l].phi, 0.03, "paper value +- 0.03"));
+        c.push_back(absolute(row + ": Z", t1[2 * k + l].coordination, res[2 * k + l].z, 0.2, "paper value +- 0.2"));
       }
     }
   }
   {
+    // Our scene of each case (r_p, ω; U0 from the paper's Ad), with the paper's values (analysis/paper.hpp).
     struct Row {
       const char* label;
       double ad, r, omega, phi, z;
     };
-    const Row rows[] = {{"a", 48, 1e-6, 0.03, 0.155, 2.24},      {"b", 9.6, 5e-6, 0.03, 0.265, 2.80},
-                        {"c", 4.8, 10e-6, 0.03, 0.372, 3.18},    {"d", 2.4, 5e-6, 0.03, 0.436, 3.49},
-                        {"e", 0.96, 50e-6, 0.03, 0.536, 4.11},   {"f", 2.5e-4, 50e-6, 1e-3, 0.642, 4.77},
-                        {"g", 8.9e-5, 50e-6, 1e-3, 0.641, 5.69}};
+    struct Scene {
+      double r, omega;
+    };
+    const Scene scenes[] = {{1e-6, 0.03}, {5e-6, 0.03}, {10e-6, 0.03}, {5e-6, 0.03}, {50e-6, 0.03}, {50e-6, 1e-3}, {50e-6, 1e-3}};
+    std::vector<Row> rows;
+    for (std::size_t k = 0; k < analysis::paper::table3.size(); ++k) {
+      const auto& p = analysis::paper::table3[k];
+      rows.push_back({p.label, p.ad, scenes[k].r, scenes[k].omega, p.volume_fraction, p.coordination});
+    }
     std::vector<Run> runs;
     for (const auto& r : rows) runs.push_back({r.label, r.r, velocity_for(r.ad, r.r, r.omega, density), r.omega, n});
     const auto res = deposit_all(runs);

@@ -53,7 +53,6 @@ nlohmann::json run_summary(const scene::Deposition& dep, double wall_time_s, con
   s["contacts"] = contacts.size();
   s["floor_contacts"] = floor_contacts;
   s["tensile_necks"] = necks;
-  const double R = 0.5 * cfg.particle.radius;
   // Structure, with the analysis's definitions (docs/analysis.md): φ in the slab 0.3h–0.8h, geometric Z of the
   // slab particles (the paper's), and the force-bearing Z from the contact list.
   const analysis::Packing packing = analysis::packing_of(dep);
@@ -81,8 +80,7 @@ nlohmann::json run_summary(const scene::Deposition& dep, double wall_time_s, con
     s["top_zone_over_d"] = pa.plateau.found ? nlohmann::json(pa.top_zone / d) : nlohmann::json(nullptr);
     s["surface_height"] = pa.surface.mean;
   }
-  s["adhesion_parameter"] = cfg.material.work_of_adhesion /
-                            (2.0 * cfg.particle.density * cfg.deposition.velocity * cfg.deposition.velocity * R);
+  s["adhesion_parameter"] = scene::adhesion_parameter(cfg);
   // The paper's ΔU (Sec. 2.2) over the release height H: below 4 % the impact speed is U0 and Ad is the impact's.
   s["gravity_velocity_increment"] = scene::gravity_velocity_increment(cfg.deposition);
   // The other two groups that, with Ad, fix the packing (docs/deposition.md, "Gravity and the 50 µm packings").

@@ -304,13 +304,13 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
           c.overrides.emplace_back("deposition.box_length", shortest(c.config.deposition.box_length));
         }
         if (spec.ad) {
-          // U0 from Ad = ω / (2 ρ_p U0² R), R = r_p / 2.
-          const double R = 0.5 * c.config.particle.radius;
+          // U0 from the target Ad (scene::velocity_for_adhesion).
+          const double r = c.config.particle.radius;
           const double w = c.config.material.work_of_adhesion, rho = c.config.particle.density;
-          if (!(R > 0) || !(w > 0) || !(rho > 0))
+          if (!(r > 0) || !(w > 0) || !(rho > 0))
             throw InputError("case.adhesion_parameter", "needs particle.radius, particle.density and "
                                                         "material.work_of_adhesion > 0");
-          c.config.deposition.velocity = std::sqrt(w / (2.0 * rho * R * *spec.ad));
+          c.config.deposition.velocity = scene::velocity_for_adhesion(*spec.ad, w, rho, r);
           c.overrides.emplace_back("deposition.velocity", shortest(c.config.deposition.velocity));
         }
         scene::resolve(c.config);

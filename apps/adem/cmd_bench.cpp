@@ -209,7 +209,7 @@ constexpr double collision_speeds[] = {2.0, 3.0, 5.0, 10.0};
 json collision_error(const scene::SceneConfig& c) {
   auto setup = [&](const contact::Material& m, double fraction) {
     twobody::PairSetup s;
-    s.model = c.material.work_of_adhesion > 0.0 ? c.normal_model() : contact::NormalModel::hertz;
+    s.model = contact::effective_model(c.normal_model(), c.material);
     s.material = m;
     s.sphere_i = s.sphere_j = c.particle;
     s.time_step_fraction = fraction;

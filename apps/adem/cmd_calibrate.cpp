@@ -12,6 +12,7 @@
 
 #include "adem_version.hpp"
 #include "analysis/calibration.hpp"
+#include "analysis/paper.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "dem/common/check.hpp"
@@ -54,28 +55,24 @@ struct CalibrateOptions {
 // Table 3), with the paper's φ and Z. Table 1's rows 1, 3, 5 are Table 3's a, b, c (same r_p, U0, ω and numbers).
 // Table 3 gives Ad only: the scenes (r_p, ω, U0 from Ad) are those of validation/plans/table3.toml, the plan
 // `adem figure table3` runs, so the held-out comparison and the reproduced Table 3 are the same packings.
-struct PaperCase {
-  const char* label;
-  const char* source;
-  double Ad;
-  double volume_fraction;   // the paper's φ
-  double coordination;      // the paper's Z
-};
-
-const PaperCase paper_cases[] = {
-    {"a", "Table 1 row 1 = Table 3 a", 48.0, 0.155, 2.24},  {"b", "Table 1 row 3 = Table 3 b", 9.6, 0.265, 2.80},
-    {"c", "Table 1 row 5 = Table 3 c", 4.8, 0.372, 3.18},   {"d", "Table 3 d", 2.4, 0.436, 3.49},
-    {"e", "Table 3 e", 0.96, 0.536, 4.11},                  {"f", "Table 3 f", 2.5e-4, 0.642, 4.77},
-    {"g", "Table 3 g", 8.9e-5, 0.641, 5.69},
-};
+// The paper's Table 3 (analysis/paper.hpp); a, b, c are also Table 1's rows 1, 3 and 5.
+using PaperCase = analysis::paper::Table3Row;
+const auto& paper_cases = analysis::paper::table3;
+std::string source_of(const PaperCase& pc) {
+  const std::string l = pc.label;
+  if (l == "a") return "Table 1 row 1 = Table 3 a";
+  if (l == "b") return "Table 1 row 3 = Table 3 b";
+  if (l == "c") return "Table 1 row 5 = Table 3 c";
+  return "Table 3 " + l;
+}
 
 // The plan's case of this label (its first seed), checked to be built for the paper's Ad.
 const workflow::SweepCase& plan_case(const workflow::SweepPlan& plan, const fs::path& file, const PaperCase& pc) {
   for (const auto& c : plan.cases)
     if (c.label == pc.label) {
-      if (!c.adhesion_target || std::abs(*c.adhesion_target / pc.Ad - 1.0) > 1e-9)
+      if (!c.adhesion_target || std::abs(*c.adhesion_target / pc.ad - 1.0) > 1e-9)
         throw InputError("plans", file.string() + ": case " + pc.label + " is not built for Ad = " +
-                                      std::to_string(pc.Ad) + " (adhesion_parameter)");
+                                      std::to_string(pc.ad) + " (adhesion_parameter)");
       return c;
     }
   throw InputError("plans", file.string() + " has no case " + pc.label);
@@ -279,15 +276,15 @@ void run_calibrate(const CalibrateOptions& o) {
       const double n = static_cast<double>(o.seeds.size());
       const double phi = phi_sum / n, z = z_sum / n;
       std::printf("  %-5s %-27s %8.3g %6.3g %6.3f | %7.4f %7.3f %+7.4f | %6.3f %6.2f %+6.3f | %7.1f\n", pc.label,
-                  pc.source, pc.Ad, radius * 1e6, U0, phi, pc.volume_fraction, phi - pc.volume_fraction, z, pc.coordination,
+                  source_of(pc).c_str(), pc.ad, radius * 1e6, U0, phi, pc.volume_fraction, phi - pc.volume_fraction, z, pc.coordination,
                   z - pc.coordination, wall_sum);
       std::fflush(stdout);
       rows.push_back({{"case", pc.label},
-                      {"source", pc.source},
+                      {"source", source_of(pc)},
                       {"in_calibration", std::string(pc.label) == "a"},
                       {"particle_radius", radius},
                       {"work_of_adhesion", omega},
-                      {"adhesion_parameter", pc.Ad},
+                      {"adhesion_parameter", pc.ad},
                       {"velocity", U0},
                       {"volume_fraction", phi},
                       {"coordination_number", z},

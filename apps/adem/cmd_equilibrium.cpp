@@ -378,7 +378,7 @@ struct VerifyCli {
 
 void run_verify(const VerifyCli& c) {
   const twobody::PairSetup s = resolve(c.pair);
-  if (s.model != contact::NormalModel::jkr || !(s.material.work_of_adhesion > 0.0))
+  if (!contact::adhesive(s.model, s.material))
     throw InputError("model", "verify needs the jkr model with work of adhesion > 0");
   check::in_range("margin", c.margin, 0.0, 1.0, true, true);
   if (c.angles < 2 || c.angles > 1000) throw InputError("angles", "must be in [2, 1000], got " + std::to_string(c.angles));

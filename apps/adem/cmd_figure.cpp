@@ -26,6 +26,7 @@
 #include <tuple>
 
 #include "analysis/ensemble.hpp"
+#include "analysis/paper.hpp"
 #include "analysis/readers.hpp"
 #include "analysis/report.hpp"
 #include "commands.hpp"
@@ -46,25 +47,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// The paper's numbers (shared/reference: Table 1, Table 3 and the fits of §3).
-struct PaperCase {
-  const char* label;
-  double ad, phi, z, fit_mean, fit_variance;
-};
-constexpr PaperCase paper_table3[] = {{"a", 48, 0.155, 2.24, 2.166, 0.841},   {"b", 9.6, 0.265, 2.80, 2.738, 0.992},
-                                      {"c", 4.8, 0.372, 3.18, 3.035, 1.109},  {"d", 2.4, 0.436, 3.49, 3.319, 1.136},
-                                      {"e", 0.96, 0.536, 4.11, 3.761, 1.274}, {"f", 2.5e-4, 0.642, 4.77, 4.505, 1.272},
-                                      {"g", 8.9e-5, 0.641, 5.69, 5.648, 1.334}};
-struct PaperRow {
-  const char* label;
-  double phi, z;
-};
-constexpr PaperRow paper_table1[] = {{"r1-L20", 0.155, 2.24}, {"r1-L40", 0.157, 2.25}, {"r5-L20", 0.265, 2.80},
-                                     {"r5-L40", 0.270, 2.76}, {"r10-L20", 0.372, 3.18}, {"r10-L40", 0.375, 3.19}};
-constexpr double paper_alpha = 0.134, paper_lambda = 0.513, paper_phi_rcp = 0.64;
+// The paper's numbers: analysis/paper.hpp.
+namespace paper = analysis::paper;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double paper_z_a = 3.915, paper_z_b = 1.113;
-constexpr double paper_theta_n = 0.879, paper_beta_n = 0.839, paper_theta_t = 0.848, paper_beta_t = 0.888;
 
 std::string fmt_g(double v) {
   char b[32];
@@ -311,12 +296,12 @@ void fig_phi_ad(Context& cx, const fs::path& dir) {
   const auto fit = analysis::fit_volume_fraction(runs);
   io::write_text_atomically(dir / "phi_ad.csv", analysis::ensemble_csv(runs));
   json j = analysis::to_json(fit);
-  j["paper"] = {{"alpha", paper_alpha}, {"alpha_error", 0.005}, {"lambda", paper_lambda}, {"lambda_error", 0.016}};
+  j["paper"] = {{"alpha", paper::alpha}, {"alpha_error", paper::alpha_error}, {"lambda", paper::lambda}, {"lambda_error", paper::lambda_error}};
   io::write_text_atomically(dir / "phi_ad_fit.json", j.dump(2) + "\n");
   std::ostringstream gp;
   gp << "set logscale x\nset xlabel 'Ad'\nset ylabel 'phi'\nset yrange [0:0.7]\nset key right top\n"
      << "plot '" << abs(dir / "phi_ad.csv") << "' every ::1 using 2:3 with points pt 6 title 'adem', (x <= 20 ? "
-     << paper_phi_rcp << " - " << paper_alpha << " * x**" << paper_lambda
+     << paper::phi_rcp << " - " << paper::alpha << " * x**" << paper::lambda
      << " : NaN) title 'paper fit 0.64 - 0.134 Ad^0.513 (Ad <= 20)' lw 2 dt 2 lc 'red'";
   if (fit.ok)
     gp << ", (x <= 20 ? " << fit.phi_rcp << " - " << fit.alpha << " * x**" << fit.lambda << " : NaN) title 'adem fit alpha = "
@@ -337,7 +322,7 @@ void fig_z_ad(Context& cx, const fs::path& dir) {
   const auto fit20 = analysis::fit_coordination(runs, window);
   io::write_text_atomically(dir / "z_ad.csv", analysis::ensemble_csv(runs));
   json j = analysis::to_json(fit);
-  j["paper"] = {{"a", paper_z_a}, {"b", paper_z_b}};
+  j["paper"] = {{"a", paper::z_a}, {"b", paper::z_b}};
   j["below_asymptote"] = analysis::to_json(fit20);
   j["below_asymptote"]["ad_range"] = {1.0, 20.0};
   io::write_text_atomically(dir / "z_ad_fit.json", j.dump(2) + "\n");
@@ -345,7 +330,7 @@ void fig_z_ad(Context& cx, const fs::path& dir) {
   gp << "set logscale x\nset xlabel 'Ad'\nset ylabel 'Z'\nset yrange [0:7]\nset arrow from 1, graph 0 to 1, graph 1 "
         "nohead dt 2\nset key right top\n"
      << "plot '" << abs(dir / "z_ad.csv") << "' every ::1 using 2:4 with points pt 6 title 'adem', (x > 1 ? "
-     << paper_z_a << " - " << paper_z_b << " * log10(x) : NaN) title 'paper 3.915 - 1.113 log10 Ad' lw 2 dt 2 lc 'red'";
+     << paper::z_a << " - " << paper::z_b << " * log10(x) : NaN) title 'paper 3.915 - 1.113 log10 Ad' lw 2 dt 2 lc 'red'";
   if (fit.ok)
     gp << ", (x > 1 ? " << fit.a << " - " << fit.b << " * log10(x) : NaN) title 'adem fit " << fmt("%.3f", fit.a)
        << " - " << fmt("%.3f", fit.b) << " log10 Ad' lw 2 lc 'blue'";
@@ -374,8 +359,8 @@ CaseAnalyses table3_cases(Context& cx) {
   return out;
 }
 
-const PaperCase* paper_case(const std::string& label) {
-  for (const auto& p : paper_table3)
+const paper::Table3Row* paper_case(const std::string& label) {
+  for (const auto& p : paper::table3)
     if (label == p.label) return &p;
   return nullptr;
 }
@@ -398,12 +383,12 @@ void fig_table3(Context& cx, const fs::path& dir) {
       }
     }
     const auto P = mean_sd(phi), Z = mean_sd(z), FM = mean_sd(fm), FV = mean_sd(fv);
-    const PaperCase* pc = paper_case(label);
+    const paper::Table3Row* pc = paper_case(label);
     csv << label << ',' << cs.ad.at(label) << ',' << P.n << ',' << P.mean << ',' << P.sd << ','
-        << (pc ? pc->phi : nan) << ',' << Z.mean << ',' << Z.sd << ',' << (pc ? pc->z : nan) << ',' << FM.mean << ','
+        << (pc ? pc->volume_fraction : nan) << ',' << Z.mean << ',' << Z.sd << ',' << (pc ? pc->coordination : nan) << ',' << FM.mean << ','
         << (pc ? pc->fit_mean : nan) << ',' << FV.mean << ',' << (pc ? pc->fit_variance : nan) << '\n';
     md << "| " << label << " | " << fmt("%.3g", cs.ad.at(label)) << " | " << plus_minus(P, "%.3f") << " | "
-       << (pc ? fmt("%.3f", pc->phi) : "") << " | " << plus_minus(Z, "%.2f") << " | " << (pc ? fmt("%.2f", pc->z) : "") << " | " << fmt("%.3f", FM.mean) << " | "
+       << (pc ? fmt("%.3f", pc->volume_fraction) : "") << " | " << plus_minus(Z, "%.2f") << " | " << (pc ? fmt("%.2f", pc->coordination) : "") << " | " << fmt("%.3f", FM.mean) << " | "
        << (pc ? fmt("%.3f", pc->fit_mean) : "") << " | " << fmt("%.3f", FV.mean) << " | "
        << (pc ? fmt("%.3f", pc->fit_variance) : "") << " |\n";
   }
@@ -546,14 +531,14 @@ void fig_unsigned_forces(Context& cx, const fs::path& dir) {
         csv << label << ',' << kind << ',' << d.log.centre[b] << ',' << d.log.density[b] << '\n';
       const bool n = std::string(kind) == "normal";
       fits << label << ',' << kind << ',' << d.fits.small.theta << ',' << d.fits.small.theta_error << ','
-           << d.fits.large.rate << ',' << d.fits.large.rate_error << ',' << (n ? paper_theta_n : paper_theta_t) << ','
-           << (n ? paper_beta_n : paper_beta_t) << '\n';
+           << d.fits.large.rate << ',' << d.fits.large.rate_error << ',' << (n ? paper::theta_normal : paper::theta_tangential) << ','
+           << (n ? paper::beta_normal : paper::beta_tangential) << '\n';
       md << " | " << (d.fits.small.ok ? fmt("%.3f", d.fits.small.theta) + " ± " + fmt("%.3f", d.fits.small.theta_error) : "—")
          << " | " << (d.fits.large.ok ? fmt("%.3f", d.fits.large.rate) + " ± " + fmt("%.3f", d.fits.large.rate_error) : "—");
     }
     md << " |\n";
   }
-  md << "| paper | " << paper_theta_n << " | " << paper_beta_n << " | " << paper_theta_t << " | " << paper_beta_t
+  md << "| paper | " << paper::theta_normal << " | " << paper::beta_normal << " | " << paper::theta_tangential << " | " << paper::beta_tangential
      << " |\n";
   io::write_text_atomically(dir / "unsigned_forces.csv", csv.str());
   io::write_text_atomically(dir / "force_tail_fits.csv", fits.str());
@@ -591,8 +576,8 @@ void fig_table1(Context& cx, const fs::path& dir) {
   for (const auto& l : order) {
     const auto P = mean_sd(phi[l]), Z = mean_sd(z[l]);
     double pp = nan, pz = nan;
-    for (const auto& row : paper_table1)
-      if (l == row.label) pp = row.phi, pz = row.z;
+    for (const auto& row : paper::table1)
+      if (l == row.label) pp = row.volume_fraction, pz = row.coordination;
     csv << l << ',' << P.n << ',' << P.mean << ',' << P.sd << ',' << pp << ',' << Z.mean << ',' << Z.sd << ',' << pz
         << '\n';
     md << "| " << l << " | " << plus_minus(P, "%.3f") << " | " << fmt("%.3f", pp) << " | " << plus_minus(Z, "%.2f")

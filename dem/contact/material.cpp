@@ -12,6 +12,10 @@ NormalModel parse_normal_model(const std::string& key, const std::string& name) 
 
 const char* to_string(NormalModel m) { return m == NormalModel::jkr ? "jkr" : "hertz"; }
 
+NormalModel effective_model(NormalModel requested, const Material& m) {
+  return m.work_of_adhesion > 0.0 ? requested : NormalModel::hertz;
+}
+
 void validate(const Material& m) {
   for (const MaterialField& f : material_fields) {
     const std::string key = std::string("material.") + f.name;

@@ -16,6 +16,12 @@ enum class NormalModel { jkr, hertz };
 NormalModel parse_normal_model(const std::string& key, const std::string& name);
 const char* to_string(NormalModel m);
 
+struct Material;
+// The model a contact actually runs: JKR needs adhesion, and JKR with ω = 0 is exactly Hertz (its scales vanish).
+// The one place that decides whether a pair is adhesive.
+NormalModel effective_model(NormalModel requested, const Material& m);
+inline bool adhesive(NormalModel requested, const Material& m) { return effective_model(requested, m) == NormalModel::jkr; }
+
 // Bulk and surface properties shared by the particles and the substrate (same material; DESIGN §1.7).
 struct Material {
   double youngs_modulus = 1.0e8;            // E [Pa]                     (assumed)

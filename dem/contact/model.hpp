@@ -255,10 +255,10 @@ using JkrClosedFormContact = ContactLaw<JkrClosedFormNormal>;
 using HertzContact = ContactLaw<HertzNormal>;
 using AnyContactLaw = std::variant<JkrContact, HertzContact, JkrClosedFormContact>;
 
-// The law for a model name. JKR with ω = 0 is exactly Hertz and is resolved to it (its scales would vanish).
+// The law for a model name and material: JKR with ω = 0 runs as Hertz (contact::effective_model).
 // closed_form_jkr: a(δ) in closed form at every evaluation instead of from the contact's previous root.
-inline AnyContactLaw make_contact_law(NormalModel model, double work_of_adhesion, bool closed_form_jkr = false) {
-  if (model == NormalModel::hertz || work_of_adhesion == 0.0) return HertzContact{};
+inline AnyContactLaw make_contact_law(NormalModel model, const Material& m, bool closed_form_jkr = false) {
+  if (effective_model(model, m) == NormalModel::hertz) return HertzContact{};
   if (closed_form_jkr) return JkrClosedFormContact{};
   return JkrContact{};
 }

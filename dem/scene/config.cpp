@@ -207,8 +207,7 @@ void resolve(SceneConfig& cfg) {
   // Without adhesion the paper's rolling resistance (∝ F_C) vanishes: a sphere set rolling on the floor rolls for
   // ever, and a sequential deposition, which waits for rest before each release, never goes on (docs/physics.md,
   // "Rolling friction").
-  const bool adhesive = cfg.normal_model() == contact::NormalModel::jkr && cfg.material.work_of_adhesion > 0.0;
-  if (!adhesive && cfg.material.rolling_friction == 0.0 && cfg.release_mode() == ReleaseMode::sequential)
+  if (!contact::adhesive(cfg.normal_model(), cfg.material) && cfg.material.rolling_friction == 0.0 && cfg.release_mode() == ReleaseMode::sequential)
     throw InputError("material.rolling_friction",
                      "must be > 0 in a sequential deposition without adhesion (the paper's rolling resistance scales "
                      "with F_C = 0, and a sphere rolling on the floor never comes to rest; e.g. 0.05), or use "
@@ -256,6 +255,21 @@ double gravity_velocity_increment(const DepositionParams& d) {
 
 double release_height_for_increment(double velocity, double gravity, double increment) {
   return velocity * velocity * ((1.0 + increment) * (1.0 + increment) - 1.0) / (2.0 * gravity);
+}
+
+double adhesion_parameter(double work_of_adhesion, double density, double velocity, double particle_radius) {
+  const double R = 0.5 * particle_radius;
+  return work_of_adhesion / (2.0 * density * velocity * velocity * R);
+}
+
+double adhesion_parameter(const SceneConfig& cfg) {
+  return adhesion_parameter(cfg.material.work_of_adhesion, cfg.particle.density, cfg.deposition.velocity,
+                            cfg.particle.radius);
+}
+
+double velocity_for_adhesion(double ad, double work_of_adhesion, double density, double particle_radius) {
+  const double R = 0.5 * particle_radius;
+  return std::sqrt(work_of_adhesion / (2.0 * density * R * ad));
 }
 
 double elastic_group(const SceneConfig& cfg) {

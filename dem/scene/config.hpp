@@ -90,6 +90,11 @@ inline constexpr double paper_velocity_increment_max = 0.04;
 // The largest release height that keeps ΔU below `increment` at the release speed U0 and gravity g:
 // H = U0² ((1 + ΔU)² - 1) / (2 g).
 double release_height_for_increment(double velocity, double gravity, double increment);
+// The adhesion parameter Ad = ω / (2 ρ_p U0² R), R = r_p/2 the effective radius of a particle pair (paper §3.1;
+// docs/physics.md): the one formula of the code, and its inverse, the release speed of a target Ad.
+double adhesion_parameter(double work_of_adhesion, double density, double velocity, double particle_radius);
+double adhesion_parameter(const SceneConfig& cfg);
+double velocity_for_adhesion(double ad, double work_of_adhesion, double density, double particle_radius);
 // The scene's two other groups (docs/deposition.md, "Gravity and the 50 µm packings"; with Ad, ΔU and the
 // dimensionless material constants they fix the packing in units of r_p):
 // ω/(E R), the elastic group of the JKR capture (R = r_p/2 of a particle pair, E the Young's modulus);

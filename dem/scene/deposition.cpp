@@ -47,8 +47,8 @@ struct Deposition::Setup {
   explicit Setup(const SceneConfig& cfg) {
     // The pair constants of the material actually run: E/k with the compensations (docs/parameters.md).
     const contact::Material m = contact::reduce_stiffness(cfg.material, cfg.run.stiffness_reduction);
-    const contact::NormalModel model = m.work_of_adhesion > 0.0 ? cfg.normal_model() : contact::NormalModel::hertz;
-    law = contact::make_contact_law(model, m.work_of_adhesion, cfg.closed_form_jkr());
+    const contact::NormalModel model = contact::effective_model(cfg.normal_model(), m);
+    law = contact::make_contact_law(model, m, cfg.closed_form_jkr());
     pp = contact::make_pair(m, cfg.particle, cfg.particle);
     pw = contact::make_plane_pair(m, cfg.particle);
     const auto& d = cfg.deposition;

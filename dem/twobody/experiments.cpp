@@ -28,12 +28,12 @@ PairConstants pair_constants(const PairSetup& s) {
 }
 
 contact::AnyContactLaw contact_law(const PairSetup& s) {
-  return contact::make_contact_law(s.model, s.material.work_of_adhesion);
+  return contact::make_contact_law(s.model, s.material);
 }
 
 namespace {
 NormalModel effective_model(const PairSetup& s) {
-  return s.material.work_of_adhesion > 0.0 ? s.model : NormalModel::hertz;
+  return contact::effective_model(s.model, s.material);
 }
 }  // namespace
 

@@ -56,9 +56,15 @@ TEST_CASE("Hertz contact exists only in compression, and JKR with w = 0 resolves
   CHECK(c.in_contact);
   CHECK_THAT(c.normal_force, WithinRel(hertz::force(pc.R, pc.E, 1e-8), 1e-14));
   CHECK_FALSE(law.evaluate(pc, at_overlap(-1e-12), h, 0.0).in_contact);
-  CHECK(std::holds_alternative<HertzContact>(make_contact_law(NormalModel::jkr, 0.0)));
-  CHECK(std::holds_alternative<JkrContact>(make_contact_law(NormalModel::jkr, 0.03)));
-  CHECK(std::holds_alternative<HertzContact>(make_contact_law(NormalModel::hertz, 0.03)));
+  Material dry, sticky;
+  dry.work_of_adhesion = 0.0;
+  sticky.work_of_adhesion = 0.03;
+  CHECK(std::holds_alternative<HertzContact>(make_contact_law(NormalModel::jkr, dry)));
+  CHECK(std::holds_alternative<JkrContact>(make_contact_law(NormalModel::jkr, sticky)));
+  CHECK(std::holds_alternative<HertzContact>(make_contact_law(NormalModel::hertz, sticky)));
+  CHECK(adhesive(NormalModel::jkr, sticky));
+  CHECK(!adhesive(NormalModel::jkr, dry));
+  CHECK(!adhesive(NormalModel::hertz, sticky));
 }
 
 TEST_CASE("the dashpot resists approach and separation", "[model][damping]") {
