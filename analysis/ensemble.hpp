@@ -1,5 +1,5 @@
 #pragma once
-// Ensemble fits over many runs (paper §3.1–3.2, DESIGN §3):
+// Ensemble fits over many runs (paper §3.1–3.2, docs/analysis.md):
 //   φ_RCP - φ = α·Ad^λ        (paper: α = 0.134 ± 0.005, λ = 0.513 ± 0.016, φ_RCP = 0.64 fixed)
 //   Z = a - b·log10(Ad)       for Ad > 1 (paper: a = 3.915, b = 1.113)
 // with the adhesion parameter Ad = ω/(2 ρ_p U0² R), R = r_p/2 the effective radius of a particle pair

@@ -1,5 +1,5 @@
 #pragma once
-// Contact-force distributions (paper §3.4, DESIGN §3).
+// Contact-force distributions (paper §3.4, docs/analysis.md).
 //
 // Samples: the particle–particle contacts of the file's contact list (floor contacts excluded by default: their
 // effective radius is r_p, not r_p/2, so they form a different population).

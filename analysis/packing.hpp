@@ -3,7 +3,7 @@
 // resting on the floor z = 0, plus an optional list of contacts with their forces (our packing.h5 has one; CSV,
 // XYZ and LAMMPS dumps do not). SI units throughout (m, N).
 //
-// Conventions (docs/formats.md, DESIGN §3):
+// Conventions (docs/formats.md, docs/analysis.md):
 // - x, y of a periodic direction are wrapped into [0, L) by the readers; the analysis uses the minimum-image
 //   convention, so any image of a particle gives the same answer. z is absolute: the floor is the plane z = 0.
 // - Contact forces keep the sign of the file: normal_force > 0 is REPULSIVE. The force analysis flips it to the

@@ -1,5 +1,5 @@
 #pragma once
-// Structure of a packing (paper §3.1–3.3, DESIGN §3): height, volume fraction in the middle slab, coordination
+// Structure of a packing (paper §3.1–3.3, docs/analysis.md): height, volume fraction in the middle slab, coordination
 // numbers and their distribution, contact-network statistics, radial distribution function.
 //
 // Definitions (docs/analysis.md has the reasoning):

@@ -1,5 +1,5 @@
 #pragma once
-// Two-particle mechanical equilibrium (paper §3.4, Figs. fschematic and mecheql; DESIGN §4): the static balance of
+// Two-particle mechanical equilibrium (paper §3.4, Figs. fschematic and mecheql; docs/equilibrium.md): the static balance of
 // a particle p1 resting on a fixed particle p2 (or on the fixed plane), with the contact laws of the DEM.
 //
 // Geometry, in the plane that contains the contact normal and the external force:

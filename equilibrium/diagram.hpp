@@ -1,5 +1,5 @@
 #pragma once
-// The equilibrium diagram (paper Fig. mecheql; DESIGN §4): for each particle radius, the largest contact angle
+// The equilibrium diagram (paper Fig. mecheql; docs/equilibrium.md): for each particle radius, the largest contact angle
 // θ_max(F) at which p1 holds, as a function of the vertical external force F, for
 //   sliding   JKR sliding limit (the DEM's law)
 //   rolling   JKR rolling limit of the DEM's law, k_r·ξ_crit

@@ -1,5 +1,5 @@
 #pragma once
-// Verification of the equilibrium lines against dynamics (DESIGN §4, issue acceptance 3): the two-body DEM
+// Verification of the equilibrium lines against dynamics (docs/equilibrium.md, "Verification against dynamics"): the two-body DEM
 // (dem/twobody, the same contact composite as the deposition engine) run at a given (θ, F_ext).
 //
 // Set-up: p2 fixed at the origin (or the plane z = 0); p1 placed along the contact normal at angle θ from the

@@ -1,4 +1,4 @@
-# adem_validation: the named validation cases of DESIGN §5 and their reports (adem validate).
+# adem_validation: the named validation cases of docs/validation.md and their reports (adem validate).
 add_library(adem_validation cases.cpp packing_cases.cpp runner.cpp)
 target_link_libraries(adem_validation PUBLIC adem_dem adem_equilibrium adem_analysis adem_workflow adem_options
                       PRIVATE adem_warnings tomlplusplus::tomlplusplus)

@@ -90,7 +90,7 @@ std::vector<Check> collisions(bool quick) {
         char q[96];
         std::snprintf(q, sizeof q, "restitution, e = %.1f, %g m/s, %s", e, v, plane ? "plane" : "spheres");
         c.push_back(relative(q, e, twobody::collide(s, v).restitution, 0.02,
-                             "DESIGN §1.2: Marshall's alpha(e) fit with m = 2m*"));
+                             "docs/physics.md: Marshall's alpha(e) fit with m = 2m*"));
       }
   PairSetup s;
   s.material.work_of_adhesion = 0.0;

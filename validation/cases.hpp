@@ -1,5 +1,5 @@
 #pragma once
-// Named validation cases (DESIGN §5): each runs real physics through the project's own code and returns checks
+// Named validation cases (docs/validation.md): each runs real physics through the project's own code and returns checks
 // of a measured value against an expected one, with a tolerance and the reason for it.
 #include <functional>
 #include <string>
@@ -28,7 +28,7 @@ struct Case {
   std::function<std::vector<Check>(bool quick)> run;   // quick: the reduced version
 };
 
-// Every case, in the order of DESIGN §5.
+// Every case, in the order of docs/validation.md.
 const std::vector<Case>& cases();
 
 }  // namespace adem::validation

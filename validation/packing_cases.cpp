@@ -1,4 +1,4 @@
-// Validation cases on whole depositions (DESIGN §5 items 6 and 7): the paper's regimes, the collapse on Ad, and
+// Validation cases on whole depositions (docs/validation.md): the paper's regimes, the collapse on Ad, and
 // the paper's tables. Each deposition is a full `adem deposit` run in-process (scene::Deposition), analysed with
 // the same code as `adem analyze`; the runs of a case go two at a time on threads (the engine has no globals).
 //

@@ -5,7 +5,7 @@
 //   [plan]  name, description, seeds = [1, 2, 3]        every case runs once per seed (run.seed)
 //   [base]  scene keys for every case                   dotted names as in `adem deposit --set`
 //   [[case]] label = "a", key overrides, and optionally adhesion_parameter = Ad: the release speed then follows
-//            from Ad = ω / (2 ρ_p U0² R), R = r_p / 2 (DESIGN §1.7):  U0 = sqrt(ω / (2 ρ_p R Ad))
+//            from Ad = ω / (2 ρ_p U0² R), R = r_p / 2 (docs/physics.md):  U0 = sqrt(ω / (2 ρ_p R Ad))
 //            box_in_radii = k (in [base], a case or [quick]): the box side L = k r_p of each case
 //   [grid]  key = [values, ...]                         cartesian product applied to every case
 //   [quick] seeds, base, grid                           the reduced variant (--quick): its seeds replace the

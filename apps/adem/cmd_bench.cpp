@@ -11,7 +11,7 @@
 // with the standard error from the seed spread, sqrt(sd_setting²/n + sd_reference²/n); the mean paired |Δq| over
 // the seeds is reported as well, and the standard error of the paired differences (the same seeds: their mean
 // is Δq, and when the runs of a seed stay close it is the sharper measure of the noise in Δq). Force-tail exponents
-// (θ at small f, β at large f, DESIGN §3) are fitted to the normalised force samples pooled over the seeds of a
+// (θ at small f, β at large f, docs/analysis.md) are fitted to the normalised force samples pooled over the seeds of a
 // setting (a single small packing has too few contacts), and their error is the difference of the pooled fits, with
 // the fits' own standard errors.
 //
@@ -66,7 +66,7 @@ using namespace bench;
 constexpr double phi_goal = 0.005;
 constexpr double z_goal = 0.05;
 // The collision's goal: the restitution of a head-on impact within 2 % (relative) of the converged one, the
-// tolerance `adem validate` holds the restitution law to (validation/cases.cpp, collisions; DESIGN §1.2).
+// tolerance `adem validate` holds the restitution law to (validation/cases.cpp, collisions; docs/physics.md).
 constexpr double restitution_goal = 0.02;
 struct BenchOptions {
   bool quick = false;

@@ -1,4 +1,4 @@
-// adem equilibrium: two-particle mechanical equilibrium (paper §3.4, DESIGN §4).
+// adem equilibrium: two-particle mechanical equilibrium (paper §3.4, docs/equilibrium.md).
 //   diagram  the equilibrium lines θ_max(F) for several radii: CSV + HDF5 data, PNG + SVG figures
 //   point    one configuration (θ, F_ext): holds or not, the closest limit, the margins, the largest load
 //   verify   two-particle DEM runs 10 % inside/outside the sliding and rolling lines (hold/fail table)

@@ -57,7 +57,7 @@ std::string fmt_g(double v) {
   return b;
 }
 
-// Ad = ω / (2 ρ_p U0² R), R = r_p / 2 (DESIGN §1.7), of a case's resolved scene.
+// Ad = ω / (2 ρ_p U0² R), R = r_p / 2 (docs/physics.md), of a case's resolved scene.
 double case_ad(const workflow::SweepCase& c) {
   const auto& s = c.config;
   return analysis::adhesion_parameter(s.material.work_of_adhesion, s.particle.density, s.deposition.velocity,
@@ -313,7 +313,7 @@ void fig_phi_ad(Context& cx, const fs::path& dir) {
 // Fig. 4: Z(Ad) with Z = a - b log10 Ad for Ad > 1 (paper: a = 3.915, b = 1.113). The paper also names an
 // asymptote for Ad > 20 (Z ≈ 2.09 above Ad = 100) that its line (1.69 at Ad = 100) cannot follow, so its fit
 // can only have seen the points below it: the fit over 1 ≤ Ad ≤ 20 (the window of the φ(Ad) fit) is reported
-// beside the DESIGN one ("below_asymptote" in z_ad_fit.json).
+// beside the paper's one ("below_asymptote" in z_ad_fit.json).
 void fig_z_ad(Context& cx, const fs::path& dir) {
   const auto runs = ensemble(cx);
   const auto fit = analysis::fit_coordination(runs);

@@ -7,7 +7,7 @@
 //
 // Mass convention: m = 2·m*, with m* the reduced mass (m_i m_j/(m_i + m_j); sphere-plane: m_i). For equal
 // spheres m = 2m* is the single-particle mass; with m = m* the fit would give e = 0.44, 0.62, 0.93 for requested
-// 0.3, 0.5, 0.9 (DESIGN §1.2). The same 2m* keeps the restitution of a sphere-plane impact equal to e
+// 0.3, 0.5, 0.9 (docs/physics.md, "Normal dissipation"). The same 2m* keeps the restitution of a sphere-plane impact equal to e
 // (tests/twobody/test_collision.cpp pins both).
 // e = 1 means no dashpot: α = 0 exactly (the polynomial leaves 3·10⁻⁴ there).
 #include <cmath>

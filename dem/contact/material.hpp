@@ -22,7 +22,7 @@ struct Material;
 NormalModel effective_model(NormalModel requested, const Material& m);
 inline bool adhesive(NormalModel requested, const Material& m) { return effective_model(requested, m) == NormalModel::jkr; }
 
-// Bulk and surface properties shared by the particles and the substrate (same material; DESIGN §1.7).
+// Bulk and surface properties shared by the particles and the substrate (same material; docs/physics.md, "Parameters").
 struct Material {
   double youngs_modulus = 1.0e8;            // E [Pa]                     (assumed)
   double poisson_ratio = 0.33;              // σ [-]                      (assumed)

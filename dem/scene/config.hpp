@@ -1,7 +1,7 @@
 #pragma once
-// The deposition scene: every parameter, named like its TOML key (DESIGN §6), in SI units.
+// The deposition scene: every parameter, named like its TOML key (docs/formats.md), in SI units.
 //
-// Sources, in order: built-in defaults (the paper's case a and DESIGN §1.7), a TOML scene file, `--set key=value`
+// Sources, in order: built-in defaults (the paper's case a and docs/physics.md), a TOML scene file, `--set key=value`
 // overrides. resolve() fills the derived defaults (L = 20 r_p, H = 4L, ...) and validates every key once; an
 // error names the key and its allowed range. Unknown keys are errors.
 #include <cstdint>

@@ -28,7 +28,7 @@ fi
 [ "$(($(wc -l < "$work/f/table3/table3.csv") - 1))" = 7 ] && ok || ko "table3.csv does not have 7 cases"
 grep -q '^a,48,2,' "$work/f/table3/table3.csv" && ok || ko "table3 case a: Ad 48 over 2 seeds expected: $(grep '^a,' "$work/f/table3/table3.csv")"
 [ "$(($(wc -l < "$work/f/phi-ad/phi_ad.csv") - 1))" = 10 ] && ok || ko "phi(Ad) should have the 8 + 2 runs"
-# Z(Ad): the DESIGN fit (Ad >= 1: the 8 grid runs and 2 strong-adhesion runs, all above 1) and the one below the
+# Z(Ad): the paper's fit (Ad >= 1: the 8 grid runs and 2 strong-adhesion runs, all above 1) and the one below the
 # paper's asymptote (1 <= Ad <= 20: r5's Ad 17.8, 9.6, 6.4).
 { grep -q '^  "points": 10,' "$work/f/z-ad/z_ad_fit.json" && grep -q '^    "points": 3,' "$work/f/z-ad/z_ad_fit.json"; } \
   && ok || ko "z_ad_fit.json: expected 10 and 3 points: $(cat "$work/f/z-ad/z_ad_fit.json")"

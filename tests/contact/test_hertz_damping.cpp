@@ -1,4 +1,4 @@
-// Hertz relations and the normal dashpot (DESIGN §1.1, §1.2).
+// Hertz relations and the normal dashpot (docs/physics.md).
 #include <catch2/catch.hpp>
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// JKR relations against their analytic values (DESIGN §1.1).
+// JKR relations against their analytic values (docs/physics.md, "Normal force").
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>

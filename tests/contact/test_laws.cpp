@@ -1,4 +1,4 @@
-// Sliding, rolling and twisting laws: elastic response below the limits, saturation at them (DESIGN §1.3-1.5).
+// Sliding, rolling and twisting laws: elastic response below the limits, saturation at them (docs/physics.md, "Sliding", "Rolling", "Twisting").
 #include <catch2/catch.hpp>
 #include <cmath>
 

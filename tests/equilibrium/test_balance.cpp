@@ -1,4 +1,4 @@
-// The two-particle balance and its closed-form lines against the contact laws they come from (DESIGN §4).
+// The two-particle balance and its closed-form lines against the contact laws they come from (docs/equilibrium.md).
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -18,7 +18,7 @@ namespace {
 constexpr double deg = pi / 180.0;
 
 Problem equal_spheres(double r, RollingModel model = RollingModel::dem, bool hertz = false) {
-  adem::twobody::PairSetup s;  // DESIGN §1.7 defaults: E = 1e8 Pa, σ = 0.33, ω = 30 mJ/m², μ = 0.3, θ_crit = 0.01
+  adem::twobody::PairSetup s;  // docs/physics.md defaults: E = 1e8 Pa, σ = 0.33, ω = 30 mJ/m², μ = 0.3, θ_crit = 0.01
   s.sphere_i.radius = s.sphere_j.radius = r;
   if (hertz) s.model = adem::contact::NormalModel::hertz;
   return make_problem(s, 0.0, Lever::radius, model);

@@ -1,4 +1,4 @@
-// Head-on collisions integrated with the contact composite (DESIGN §1.2, §5 case 3).
+// Head-on collisions integrated with the contact composite (docs/physics.md, "Normal dissipation"; docs/validation.md).
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -71,7 +71,7 @@ TEST_CASE("undamped JKR sticking speed = sqrt(2W/m*) from the hysteresis energy,
 
 TEST_CASE("case-a particles (1 um, w = 30 mJ/m2, E = 1e8 Pa, e = 0.5) stick at 0.5 m/s and rebound at 10 m/s",
           "[collision][jkr][regression]") {
-  PairSetup s;  // defaults are the paper's case a and DESIGN's assumed E, σ, e
+  PairSetup s;  // defaults are the paper's case a and the assumed E, σ, e of docs/physics.md
   CHECK(collide(s, 0.5).stuck);
   const CollisionResult fast = collide(s, 10.0);
   CHECK_FALSE(fast.stuck);

@@ -1,4 +1,4 @@
-// Displacement-controlled pull-off in the two-body DEM (DESIGN §5 case 2; issue acceptance 4).
+// Displacement-controlled pull-off in the two-body DEM (docs/validation.md, "Two-particle runs").
 #include <catch2/catch.hpp>
 
 #include "dem/common/error.hpp"
