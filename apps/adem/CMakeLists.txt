@@ -13,3 +13,9 @@ foreach(module adem_equilibrium adem_analysis adem_workflow adem_validation)
 endforeach()
 # adem figure finds the sweep plans of the source tree by default (--plans overrides).
 target_compile_definitions(adem PRIVATE ADEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# cmake --install BUILD [--prefix P]: P/bin/adem and the figures' sweep plans in P/share/adem/plans (README).
+include(GNUInstallDirs)
+install(TARGETS adem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/validation/plans/ DESTINATION ${CMAKE_INSTALL_DATADIR}/adem/plans
+        FILES_MATCHING PATTERN "*.toml")

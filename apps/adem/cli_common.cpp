@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <filesystem>
 #include <iostream>
 
 #include "dem/io/atomic_file.hpp"
@@ -30,6 +31,15 @@ twobody::PairSetup resolve(const PairOptions& o) {
   if (s.sphere_j.density == 0.0) s.sphere_j.density = s.sphere_i.density;
   twobody::validate(s);
   return s;
+}
+
+std::string default_plans_dir() {
+  namespace fs = std::filesystem;
+  const fs::path source = fs::path(ADEM_SOURCE_DIR) / "validation" / "plans";
+  if (fs::is_directory(source)) return source.string();
+  std::error_code ec;
+  const fs::path installed = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share" / "adem" / "plans";
+  return !ec && fs::is_directory(installed) ? installed.string() : source.string();
 }
 
 std::string option_name(const std::string& key) {

@@ -40,7 +40,7 @@ struct CalibrateOptions {
   cal::Target target;
   std::string out;
   bool verify = false;
-  std::string plans = std::string(ADEM_SOURCE_DIR) + "/validation/plans";
+  std::string plans = default_plans_dir();
   std::vector<std::int64_t> seeds{1, 2};
   std::vector<std::string> cases;  // --verify: the labels to run (empty: all seven)
   std::int64_t count = 1000;

@@ -29,6 +29,7 @@
 #include "analysis/paper.hpp"
 #include "analysis/readers.hpp"
 #include "analysis/report.hpp"
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
@@ -36,9 +37,6 @@
 #include "workflow/sweep_runner.hpp"
 #include "workflow/sweep.hpp"
 
-#ifndef ADEM_SOURCE_DIR
-#define ADEM_SOURCE_DIR "."
-#endif
 
 namespace adem::cli {
 
@@ -625,7 +623,7 @@ constexpr Figure figures[] = {
 struct FigureOptions {
   std::string name;
   std::string out;
-  std::string plans = std::string(ADEM_SOURCE_DIR) + "/validation/plans";
+  std::string plans = default_plans_dir();
   bool quick = false;
   bool list = false;
   int jobs = 0;
