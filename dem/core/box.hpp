@@ -15,8 +15,9 @@ struct PeriodicBox {
 
   // The nearest image of a difference of two positions in [0, L): within (-L, L), so one conditional shift per
   // axis gives it.
-  Vec3 min_image(Vec3 d) const {
-    if (!periodic) return d;
+  Vec3 min_image(Vec3 d) const { return periodic ? periodic_image(d) : d; }
+  // The same for a box known to be periodic (the deposition's pair loop: no test of the flag per pair).
+  Vec3 periodic_image(Vec3 d) const {
     const double h = 0.5 * L;
     if (d.x() > h) d.x() -= L; else if (d.x() < -h) d.x() += L;
     if (d.y() > h) d.y() -= L; else if (d.y() < -h) d.y() += L;

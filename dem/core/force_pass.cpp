@@ -62,23 +62,49 @@ void ForcePass::build_all(const ParticleStore& p, std::vector<std::uint32_t>& ac
 
 bool ForcePass::stale(const ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box) const {
   const double lim2 = 0.25 * skin_ * skin_;
+  const PeriodicBox bx = box;
+  if (bx.periodic) {
+    for (std::uint32_t i : active)
+      if (bx.periodic_image(p.x[i] - x_at_build_[i]).squaredNorm() > lim2) return true;
+    return false;
+  }
   for (std::uint32_t i : active)
-    if (box.min_image(p.x[i] - x_at_build_[i]).squaredNorm() > lim2) return true;
+    if ((p.x[i] - x_at_build_[i]).squaredNorm() > lim2) return true;
   return false;
 }
 
-ForceEvents ForcePass::evaluate(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
+ForceEvents& ForcePass::evaluate(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
                                 const PassStep& s, EnergyLedger& ledger, const ExternalLoads* loads,
                                 ContactProbe* probe) {
-  ForceEvents ev;
-  const double dt = s.dt, wake_force = s.wake_force, time = s.time;
+  // The deposition's case (a periodic box, the particles' weights, nothing observed) compiled apart, without the
+  // tests for the others in its loops; the same source serves both.
+  events_.disturbed.clear();
+  events_.wake.clear();
+  if (box.periodic && !loads && !probe) pass<false>(p, active, box, s, ledger, nullptr, nullptr);
+  else pass<true>(p, active, box, s, ledger, loads, probe);
+  return events_;
+}
+
+template <bool General>
+void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
+                            const PassStep& s, EnergyLedger& ledger, const ExternalLoads* loads, ContactProbe* probe) {
+  ForceEvents& ev = events_;
+  // Locals: the stores into the particle arrays below could alias members and arguments, which would make the
+  // compiler reload them at every pair.
+  const double dt = s.dt, wake_force = s.wake_force, time = s.time, max_overlap = max_overlap_;
   const std::int64_t step = s.step;
-  if (probe) probe->entries.clear();
+  const PeriodicBox bx = box;
+  auto image = [&bx](const Vec3& d) {
+    if constexpr (General) return bx.min_image(d);
+    else return bx.periodic_image(d);
+  };
+  std::int64_t checks = 0, evaluations = 0;
+  if (General && probe) probe->entries.clear();
   const double half_dt = 0.5 * dt;
   const bool energy_on = ledger.on();
   for (std::uint32_t i : active) {
     kick_ahead_[i] = p.f[i] * (half_dt * p.inv_mass[i]);  // the last forces (a sleeping j does not move: zero below)
-    if (loads) {
+    if (General && loads) {
       p.f[i] = loads->force[i];
       p.t[i] = loads->torque[i];
     } else {
@@ -92,8 +118,8 @@ ForceEvents ForcePass::evaluate(ParticleStore& p, const std::vector<std::uint32_
       [&](const auto& law) {
         for (PairEntry& e : pairs_) {
           const std::uint32_t i = e.i, j = e.j;
-          ++ev.pair_checks;
-          const Vec3 d = box.min_image(p.x[j] - p.x[i]);
+          ++checks;
+          const Vec3 d = image(p.x[j] - p.x[i]);
           const double dist2 = d.squaredNorm();
           const double touch = p.radius[i] + p.radius[j];
           if (!e.rec && dist2 >= touch * touch) continue;  // apart and no neck: nothing to evaluate
@@ -102,7 +128,7 @@ ForceEvents ForcePass::evaluate(ParticleStore& p, const std::vector<std::uint32_
           contact::Kinematics k =
               contact::sphere_sphere(d, dist, p.v[i], p.v[j], p.w[i], p.w[j], p.radius[i], p.radius[j]);
           contact::add_predicted_rate(k, kick_ahead_[i], j_active ? kick_ahead_[j] : Vec3::Zero());
-          if (k.delta > max_overlap_)
+          if (k.delta > max_overlap)
             // What tells a missed contact (no record: the pair was not evaluated while it closed) from a collision
             // too fast for the model (a record, and an approach rate of tens of m/s): both are in the message.
             throw NumericalError("overlap " + check::format_value(k.delta / p.radius[i]) +
@@ -117,8 +143,8 @@ ForceEvents ForcePass::evaluate(ParticleStore& p, const std::vector<std::uint32_
           };
           contact::ContactHistory h = e.rec ? as_seen(e.rec->history) : contact::ContactHistory{};
           const contact::ContactForces cf = law.evaluate(pp_, k, h, dt);
-          ++ev.evaluations;
-          if (probe) probe->entries.push_back({i, static_cast<std::int64_t>(j), k, cf});
+          ++evaluations;
+          if (General && probe) probe->entries.push_back({i, static_cast<std::int64_t>(j), k, cf});
           if (!cf.in_contact) {
             if (e.rec) {  // broken
               if (energy_on) ledger.book_break(law.break_loss(pp_, k, as_seen(e.rec->history), dt));
@@ -188,15 +214,15 @@ ForceEvents ForcePass::evaluate(ParticleStore& p, const std::vector<std::uint32_
           if (!rec.history.in_contact && p.x[i].z() >= r) continue;
           contact::Kinematics k = contact::sphere_plane(p.x[i].z(), up, p.v[i], p.w[i], r);
           contact::add_predicted_rate(k, kick_ahead_[i], Vec3::Zero());
-          if (k.delta > max_overlap_)
+          if (k.delta > max_overlap)
             throw NumericalError("overlap " + check::format_value(k.delta / r) + " r_p between particle " +
                                  std::to_string(i) + " and the floor at t = " + check::format_value(time) +
                                  " s: the run blew up or dt is too large");
           const bool was = rec.history.in_contact;
           const contact::ContactHistory before = energy_on ? rec.history : contact::ContactHistory{};
           const contact::ContactForces cf = law.evaluate(pw_, k, rec.history, dt);
-          ++ev.evaluations;
-          if (probe) probe->entries.push_back({i, -1, k, cf});
+          ++evaluations;
+          if (General && probe) probe->entries.push_back({i, -1, k, cf});
           if (cf.in_contact != was) ev.disturbed.push_back(i);
           if (!cf.in_contact) {
             if (was && energy_on) ledger.book_break(law.break_loss(pw_, k, before, dt));
@@ -217,7 +243,8 @@ ForceEvents ForcePass::evaluate(ParticleStore& p, const std::vector<std::uint32_
         }
       },
       law_);
-  return ev;
+  ev.pair_checks = checks;
+  ev.evaluations = evaluations;
 }
 
 std::vector<std::uint64_t> ForcePass::sorted_pair_keys() const {

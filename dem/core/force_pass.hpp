@@ -109,8 +109,9 @@ class ForcePass {
   const std::vector<PairEntry>& pairs() const { return pairs_; }
 
   // One evaluation: sets F and T of every active particle (load + contacts), updates the contact table and the
-  // ledger (when on). Throws NumericalError when an overlap passes max_overlap.
-  ForceEvents evaluate(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
+  // ledger (when on), and returns what it changed (valid until the next evaluation; the caller may consume the
+  // wake list). Throws NumericalError when an overlap passes max_overlap.
+  ForceEvents& evaluate(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
                        const PassStep& s, EnergyLedger& ledger, const ExternalLoads* loads = nullptr,
                        ContactProbe* probe = nullptr);
   // Contacts of particle i (pairs and floor) in the last evaluation.
@@ -133,6 +134,10 @@ class ForcePass {
   void reset(std::size_t particles);
 
  private:
+  template <bool General>
+  void pass(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
+                   const PassStep& s, EnergyLedger& ledger, const ExternalLoads* loads, ContactProbe* probe);
+
   contact::AnyContactLaw law_;
   contact::PairConstants pp_, pw_;
   bool floor_ = false;
@@ -142,6 +147,7 @@ class ForcePass {
   std::vector<std::uint32_t> count_;  // contacts of each active particle in the last evaluation
   std::vector<Vec3> kick_ahead_;      // F·dt/(2m) of the last forces: the dashpots' end-of-step velocity
   std::vector<Vec3> x_at_build_;      // each active particle's position when the list was built
+  ForceEvents events_;                // the last evaluation's (its buffers reused: no allocation per step)
 };
 
 }  // namespace adem::core

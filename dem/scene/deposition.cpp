@@ -271,7 +271,7 @@ void Deposition::step() {
   }
   if (!pop_.lists_stale && pass_.stale(p, pop_.active, box_)) pop_.lists_stale = true;
   if (pop_.lists_stale) build_lists();
-  core::ForceEvents ev = pass_.evaluate(p, pop_.active, box_, {dt_, g_vec_, sleep_.rule().wake_force, time_, stats_.steps},
+  core::ForceEvents& ev = pass_.evaluate(p, pop_.active, box_, {dt_, g_vec_, sleep_.rule().wake_force, time_, stats_.steps},
                                         ledger_);
   for (std::uint32_t i : ev.disturbed) p.quiet_time[i] = 0.0;
   stats_.pair_checks += ev.pair_checks;
@@ -287,6 +287,7 @@ void Deposition::step() {
 
 void Deposition::settle(std::vector<std::pair<std::uint32_t, core::WakeCause>>& wake) {
   core::ParticleStore& p = pop_.p;
+  const bool sleep_on = cfg_.run.sleep;
   bool all_quiet = true;
   std::vector<std::uint32_t> asleep, off;
   for (std::uint32_t i : pop_.active) {
@@ -294,12 +295,12 @@ void Deposition::settle(std::vector<std::pair<std::uint32_t, core::WakeCause>>& 
     sleep_.update_quiet(p, i, dt_);
     if (p.quiet_time[i] == 0.0) all_quiet = false;
     const std::uint32_t touching = pass_.contacts_of(i);
-    if (cfg_.run.sleep && sleep_.ripe(p, i) && touching > 0) asleep.push_back(i);
+    if (sleep_on && sleep_.ripe(p, i) && touching > 0) asleep.push_back(i);
     else if (touching == 0) off.push_back(i);
   }
   quiet_all_ = all_quiet ? quiet_all_ + dt_ : 0.0;
   sleep_.fall_asleep(pop_, asleep, box_, ledger_, stats_);
-  for (std::uint32_t i : off) flights_.maybe_take_off(pop_, i, pass_.contacts_of(i), time_);
+  for (std::uint32_t i : off) flights_.maybe_take_off(pop_, i, 0, time_);  // (off: touching nothing)
   sleep_.wake(pop_, wake, ledger_, g_vec_, stats_);
   flights_.land_due(pop_, pass_, ledger_, stats_, time_);
   flights_.try_rigid(pop_, pass_, ledger_, stats_, time_, stats_.steps);
