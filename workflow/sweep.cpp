@@ -176,8 +176,14 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
   if (const auto* p = t["plan"].as_table()) {
     for (const auto& [name, node] : *p) {
       const std::string k(name.str());
-      if (k != "name" && k != "description" && k != "seeds")
-        throw InputError("plan." + k, "unknown key (allowed: name, description, seeds)");
+      if (k != "name" && k != "description" && k != "seeds" && k != "stream_below_ad")
+        throw InputError("plan." + k, "unknown key (allowed: name, description, seeds, stream_below_ad)");
+    }
+    if ((*p).contains("stream_below_ad")) {
+      const auto v = (*p)["stream_below_ad"].value<double>();
+      if (!v || !(*v > 0.0) || !std::isfinite(*v))
+        throw InputError("plan.stream_below_ad", "must be a number > 0 (the Ad below which a case is released as a stream)");
+      plan.stream_below_ad = *v;
     }
     plan.name = (*p)["name"].value_or(std::string(file.stem().string()));
     plan.description = (*p)["description"].value_or(std::string());
@@ -312,6 +318,14 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
                                                         "material.work_of_adhesion > 0");
           c.config.deposition.velocity = scene::velocity_for_adhesion(*spec.ad, w, rho, r);
           c.overrides.emplace_back("deposition.velocity", shortest(c.config.deposition.velocity));
+        }
+        // The protocol by regime (docs/reproduction.md, "The protocol"): below the plan's Ad a case is released as a
+        // stream, unless it names its release mode itself.
+        const bool names_mode = std::any_of(c.overrides.begin(), c.overrides.end(),
+                                            [](const auto& kv) { return kv.first == "deposition.mode"; });
+        if (plan.stream_below_ad && !names_mode && scene::adhesion_parameter(c.config) < *plan.stream_below_ad) {
+          c.config.deposition.mode = "stream";
+          c.overrides.emplace_back("deposition.mode", "\"stream\"");
         }
         scene::resolve(c.config);
         plan.cases.push_back(std::move(c));

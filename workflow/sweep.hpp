@@ -3,6 +3,8 @@
 // finished cases merge into one summary table. The plan format (validation/plans/*.toml, docs/sweeps.md):
 //
 //   [plan]  name, description, seeds = [1, 2, 3]        every case runs once per seed (run.seed)
+//           stream_below_ad = 1                         cases with Ad below it release as a stream (unless they set
+//                                                       deposition.mode themselves)
 //   [base]  scene keys for every case                   dotted names as in `adem deposit --set`
 //   [[case]] label = "a", key overrides, and optionally adhesion_parameter = Ad: the release speed then follows
 //            from Ad = ω / (2 ρ_p U0² R), R = r_p / 2 (docs/physics.md):  U0 = sqrt(ω / (2 ρ_p R Ad))
@@ -39,6 +41,7 @@ struct SweepCase {
 struct SweepPlan {
   std::string name;
   std::string description;
+  std::optional<double> stream_below_ad;  // [plan] stream_below_ad: cases below this Ad release as a stream
   std::vector<std::string> varied_keys;  // keys whose value differs between cases (the table's columns)
   std::vector<SweepCase> cases;
 };

@@ -133,5 +133,14 @@ rc=$?
 "$adem" sweep --plan "$work/short.toml" --out "$work/short" --jobs 1 > /dev/null 2> "$work/short2.err"
 [ "$?" = 4 ] && grep -q "not at rest" "$work/short2.err" && ok || ko "rerun of a not-at-rest case: $(cat "$work/short2.err")"
 
+# [plan] stream_below_ad: cases below that Ad release as a stream unless they name their mode; a bad value is one line.
+printf '[plan]\nname = "mode"\nstream_below_ad = 1\n[base]\n"deposition.count" = 20\n[[case]]\nlabel = "low"\nadhesion_parameter = 0.1\n[[case]]\nlabel = "high"\nadhesion_parameter = 48\n[[case]]\nlabel = "own"\nadhesion_parameter = 0.1\n"deposition.mode" = "sequential"\n' > "$work/mode.toml"
+"$adem" sweep --plan "$work/mode.toml" --list > "$work/mode.list" 2>&1
+grep -q "low .*deposition.mode=stream" "$work/mode.list" && grep -q "high .*deposition.mode=sequential" "$work/mode.list" \
+  && grep -q "own .*deposition.mode=sequential" "$work/mode.list" && ok || ko "stream_below_ad: $(cat "$work/mode.list")"
+printf '[plan]\nstream_below_ad = -1\n' > "$work/mode2.toml"
+if "$adem" sweep --plan "$work/mode2.toml" --list > /dev/null 2> "$work/mode2.err"; then ko "stream_below_ad = -1 accepted"
+else [ "$(wc -l < "$work/mode2.err")" = 1 ] && grep -q "plan.stream_below_ad" "$work/mode2.err" && ok || ko "stream_below_ad error: $(cat "$work/mode2.err")"; fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
