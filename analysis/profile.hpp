@@ -66,6 +66,12 @@ struct ProfileOptions {
 void validate(const ProfileOptions& o);
 
 enum class Reading { top, surface, equivalent, bulk };
+// The reading the figures and the paper-comparison cases use (docs/reproduction.md, "Which reading of the slab"):
+// the paper's slab 0.3h-0.8h with h the mean height of the packing's surface. In the thin dense packings of the
+// RCP corner the highest sphere's top sits in an unconsolidated top zone ~4-6 d thick, and the slab below it
+// (`top`) reads 0.03-0.06 below the bulk plateau; the surface reading agrees with the plateau there and with
+// `top` in loose packings.
+inline constexpr Reading figure_reading = Reading::surface;
 inline constexpr std::array<Reading, 4> all_readings{Reading::top, Reading::surface, Reading::equivalent,
                                                      Reading::bulk};
 const char* to_string(Reading r);

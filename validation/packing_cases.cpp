@@ -13,10 +13,12 @@
 #include <string>
 
 #include "analysis/paper.hpp"
+#include "analysis/profile.hpp"
 #include "analysis/scene_packing.hpp"
 #include "analysis/structure.hpp"
 #include "dem/common/check.hpp"
 #include "dem/scene/deposition.hpp"
+#include "workflow/sweep.hpp"
 
 namespace adem::validation {
 
@@ -52,13 +54,20 @@ Result deposit(const Run& r) {
   cfg.run.seed = r.seed;
   if (r.youngs_modulus > 0.0) cfg.material.youngs_modulus = r.youngs_modulus;
   if (r.gravity > 0.0) cfg.deposition.gravity = r.gravity;
+  // The figures' protocol and reading (workflow/sweep.hpp, analysis/profile.hpp): a stream below Ad = 0.3, and φ, Z
+  // of the slab under the mean surface height.
+  if (scene::adhesion_parameter(cfg) < workflow::paper_stream_below_ad) cfg.deposition.mode = "stream";
   scene::resolve(cfg);
   scene::Deposition dep(cfg);
   Result out;
   out.converged = dep.run();
   const auto p = analysis::packing_of(dep);
-  out.phi = analysis::slab_volume_fraction(p);
-  out.z = analysis::coordination(p).mean;
+  const auto co = analysis::coordination(p);
+  const analysis::ProfileAnalysis pa =
+      analysis::analyse_profile(p, co.per_particle, analysis::default_slab_lo, analysis::default_slab_hi);
+  const analysis::SlabReading& reading = pa.reading(analysis::figure_reading);
+  out.phi = reading.available ? reading.phi : analysis::slab_volume_fraction(p);
+  out.z = reading.available ? reading.coordination : co.mean;
   out.ad = scene::adhesion_parameter(cfg);
   return out;
 }

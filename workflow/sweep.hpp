@@ -29,6 +29,11 @@
 
 namespace adem::workflow {
 
+// The protocol of the paper's figures by regime (docs/reproduction.md, "The protocol"): a stream release below this
+// Ad, the sequential one above. The figure plans (validation/plans/phi-u-omega.toml, table3.toml) carry it as
+// [plan] stream_below_ad; the validation cases that compare with the paper use it directly.
+inline constexpr double paper_stream_below_ad = 0.3;
+
 struct SweepCase {
   int index = 0;
   std::string label;

@@ -27,6 +27,7 @@
 
 #include "analysis/ensemble.hpp"
 #include "analysis/paper.hpp"
+#include "analysis/profile.hpp"
 #include "analysis/readers.hpp"
 #include "analysis/report.hpp"
 #include "cli_common.hpp"
@@ -129,6 +130,17 @@ struct Context {
   }
 };
 
+// φ and Z of a merged row by the figures' reading (analysis::figure_reading); rows of runs older than the readings
+// have only the top reading.
+double phi_of(const json& r) {
+  const std::string k = std::string("volume_fraction_") + analysis::to_string(analysis::figure_reading);
+  return r.contains(k) && r[k].is_number() ? r[k].get<double>() : r["volume_fraction"].get<double>();
+}
+double z_of(const json& r) {
+  const std::string k = std::string("coordination_number_") + analysis::to_string(analysis::figure_reading);
+  return r.contains(k) && r[k].is_number() ? r[k].get<double>() : r["coordination_number"].get<double>();
+}
+
 // The finished cases that came to rest (a case stopped at run.max_time is not a packing).
 json rows_of(const std::pair<workflow::SweepPlan, fs::path>& pr) {
   json rows = workflow::merge_rows(pr.first, pr.second, nullptr);
@@ -148,7 +160,9 @@ void plot(Context& cx, const fs::path& png, const std::string& body) {
 
 analysis::PackingAnalysis analyse_case(const fs::path& run_dir, const json& row) {
   const auto loaded = analysis::read_packing(run_dir / row["dir"].get<std::string>() / "packing.h5");
-  return analysis::analyze(loaded.packing);
+  analysis::AnalysisOptions o;
+  o.reading = analysis::figure_reading;
+  return analysis::analyze(loaded.packing, o);
 }
 
 struct MeanSd {
@@ -213,8 +227,7 @@ void fig_structure(Context& cx, const fs::path& dir) {
     io::write_text_atomically(pcsv, pts.str());
     io::write_text_atomically(ncsv, net.str());
     gp << "set title '(" << label << ") U0 = " << r.value("deposition.velocity", std::string("?")) << " m/s, "
-       << "phi = " << fmt("%.3f", r["volume_fraction"].get<double>()) << ", Z = "
-       << fmt("%.2f", r["coordination_number"].get<double>()) << "'\n"
+       << "phi = " << fmt("%.3f", phi_of(r)) << ", Z = " << fmt("%.2f", z_of(r)) << "'\n"
        << "splot '" << abs(pcsv) << "' every ::1 using 1:2:3:5 with points pt 7 ps 0.5 lc palette, '" << abs(ncsv)
        << "' every ::1 using 1:2:3:4:5:6:7 with vectors nohead lw 0.6 lc palette\n";
   }
@@ -253,7 +266,7 @@ void fig_phi_u_omega(Context& cx, const fs::path& dir) {
     const json& r = *rp;
     csv << c.config.particle.radius * 1e6 << ',' << c.config.deposition.velocity << ','
         << c.config.material.work_of_adhesion * 1e3 << ',' << c.seed << ',' << r["adhesion_parameter"].get<double>()
-        << ',' << r["volume_fraction"].get<double>() << ',' << r["coordination_number"].get<double>() << '\n';
+        << ',' << phi_of(r) << ',' << z_of(r) << '\n';
   }
   const fs::path f = dir / "phi_u_omega.csv";
   io::write_text_atomically(f, csv.str());
@@ -284,7 +297,7 @@ std::vector<analysis::EnsembleRun> ensemble(Context& cx) {
   for (const char* name : {"phi-u-omega", "high-ad"})
     for (const auto& r : rows_of(cx.plan(name)))
       runs.push_back({std::string(name) + "/" + r["dir"].get<std::string>(), r["adhesion_parameter"].get<double>(),
-                      r["volume_fraction"].get<double>(), r["coordination_number"].get<double>()});
+                      phi_of(r), z_of(r)});
   return runs;
 }
 
@@ -373,8 +386,8 @@ void fig_table3(Context& cx, const fs::path& dir) {
   for (const auto& label : cs.labels) {
     std::vector<double> phi, z, fm, fv;
     for (const auto& a : cs.runs.at(label)) {
-      phi.push_back(a.volume_fraction);
-      z.push_back(a.coordination.mean);
+      phi.push_back(a.volume_fraction);  // (analyse_case: the figures' reading)
+      z.push_back(a.coordination_number);
       if (a.coordination.normal_fit.ok) {
         fm.push_back(a.coordination.normal_fit.mean);
         fv.push_back(a.coordination.normal_fit.variance);
@@ -565,8 +578,8 @@ void fig_table1(Context& cx, const fs::path& dir) {
   for (const auto& r : rows_of(pr)) {
     const std::string l = r["label"].get<std::string>();
     if (!phi.count(l)) order.push_back(l);
-    phi[l].push_back(r["volume_fraction"].get<double>());
-    z[l].push_back(r["coordination_number"].get<double>());
+    phi[l].push_back(phi_of(r));
+    z[l].push_back(z_of(r));
   }
   std::ostringstream csv, md;
   csv << "row,seeds,phi,phi_sd,phi_paper,Z,Z_sd,Z_paper\n";
@@ -661,6 +674,13 @@ void run_figure(const FigureOptions& o) {
         if (e.is_object() && e.contains("figure") && e["figure"].is_string()) entries[e["figure"].get<std::string>()] = e;
   }
   const auto t0 = std::chrono::steady_clock::now();
+  // What every figure's phi and Z are (docs/reproduction.md, "The protocol" and "Which reading of the slab").
+  char reading[256];
+  std::snprintf(reading, sizeof reading,
+                "phi and Z: the %s reading of the slab 0.3h-0.8h; protocol: the plans' (stream below Ad = %g, "
+                "sequential above)",
+                analysis::to_string(analysis::figure_reading), workflow::paper_stream_below_ad);
+  std::printf("%s\n", reading);
   std::vector<std::string> said;
   for (const auto* f : chosen) {
     const fs::path dir = cx.out / f->name;
@@ -683,7 +703,8 @@ void run_figure(const FigureOptions& o) {
     for (const auto& n : notes)
       if (std::find(said.begin(), said.end(), n) == said.end()) said.push_back(n);
     entries[f->name] = {{"figure", f->name}, {"what", f->what},   {"dir", f->name},      {"files", files},
-                        {"seconds", s},      {"quick", o.quick}, {"min_ad", o.min_ad}, {"notes", notes}};
+                        {"seconds", s},      {"quick", o.quick}, {"min_ad", o.min_ad}, {"notes", notes},
+                        {"reading", analysis::to_string(analysis::figure_reading)}};
     std::printf("   -> %s/ (%.1f s)\n", dir.c_str(), s);
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
