@@ -473,6 +473,59 @@ void fig_gr(Context& cx, const fs::path& dir) {
   plot(cx, dir / "gr.png", gp.str());
 }
 
+// The φ(z) and Z(z) profiles of one packing per regime (Table 3 a: asymptotic, c: adhesion, e: RLP, f: RCP; the
+// first seed), against the height in diameters, with each packing's slab under the mean surface, its top slab
+// and its bulk plateau (docs/analysis.md, "Profiles and the readings of the slab").
+void fig_profiles(Context& cx, const fs::path& dir) {
+  const auto cs = table3_cases(cx);
+  std::ostringstream csv, lines, gp;
+  csv << "case,Ad,z_over_d,phi,Z,particles\n";
+  lines << "case,reading,lo_over_d,hi_over_d,phi\n";
+  std::vector<std::string> shown;
+  std::map<std::string, std::pair<double, double>> surface_slab, top_slab;  // [lo, hi] / d
+  for (const char* label : {"a", "c", "e", "f"}) {
+    if (!cs.runs.count(label)) continue;
+    shown.push_back(label);
+    const auto& pa = cs.runs.at(label).front().profile;
+    {
+      const double dd = pa.profile.diameter;
+      const auto& s = pa.reading(analysis::figure_reading).slab;
+      const auto& t = pa.reading(analysis::Reading::top).slab;
+      surface_slab[label] = {s.lo / dd, s.hi / dd};
+      top_slab[label] = {t.lo / dd, t.hi / dd};
+    }
+    const double d = pa.profile.diameter;
+    for (std::size_t b = 0; b < pa.profile.phi.size(); ++b)
+      csv << label << ',' << cs.ad.at(label) << ',' << 0.5 * (pa.profile.lo[b] + pa.profile.hi[b]) / d << ','
+          << pa.profile.phi[b] << ',' << pa.profile.coordination[b] << ',' << pa.profile.particles[b] << '\n';
+    for (analysis::Reading r : analysis::all_readings) {
+      const auto& sr = pa.reading(r);
+      if (!sr.available) continue;
+      lines << label << ',' << analysis::to_string(r) << ',' << sr.slab.lo / d << ',' << sr.slab.hi / d << ','
+            << sr.phi << '\n';
+    }
+  }
+  io::write_text_atomically(dir / "profiles.csv", csv.str());
+  io::write_text_atomically(dir / "profile_readings.csv", lines.str());
+  gp << "set multiplot layout 1," << std::max<std::size_t>(1, shown.size()) << "\nset xlabel 'phi(z)'\n"
+     << "set ylabel 'z / d'\nset xrange [0:0.8]\nset key bottom right\n";
+  for (const auto& label : shown) {
+    // The slabs: the figures' reading (solid) and the top reading (dashed).
+    gp << "unset arrow\n";
+    for (double z : {surface_slab[label].first, surface_slab[label].second})
+      gp << "set arrow from 0," << z << " to 0.8," << z << " nohead lc 'dark-green' lw 1.5\n";
+    for (double z : {top_slab[label].first, top_slab[label].second})
+      gp << "set arrow from 0," << z << " to 0.8," << z << " nohead lc 'gray50' dt 2\n";
+    gp << "set title '" << label << ": Ad = " << fmt_g(cs.ad.at(label)) << "'\nplot '" << abs(dir / "profiles.csv")
+       << "' every ::1 using ((strcol(1) eq '" << label << "') ? $4 : NaN):3 with lines lw 1.5 title 'phi(z)'\n";
+  }
+  gp << "unset multiplot\n";
+  plot(cx, dir / "profiles.png", gp.str());
+  cx.notes.push_back("profiles: green the slab of the figures' reading (" +
+                     std::string(analysis::to_string(analysis::figure_reading)) +
+                     "), dashed the top reading's; every reading's slab and phi in profile_readings.csv");
+}
+
 // Fig. 7: signed normal forces (paper sign: > 0 attractive) of cases a, c, e, g: distributions and networks.
 void fig_signed_forces(Context& cx, const fs::path& dir) {
   const auto cs = table3_cases(cx);
@@ -631,6 +684,7 @@ constexpr Figure figures[] = {
     {"unsigned-forces", "Fig. 8: unsigned normal/tangential P(f) with the tail fits", fig_unsigned_forces},
     {"equilibrium", "Figs. 9, 10: force-balance schematic and two-particle equilibrium diagram", fig_equilibrium},
     {"table1", "Table 1: L = 20 r_p vs 40 r_p", fig_table1},
+    {"profiles", "phi(z) profiles of one packing per regime (Table 3 a, c, e, f)", fig_profiles},
 };
 
 struct FigureOptions {

@@ -15,7 +15,7 @@ ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
 for f in structure/structure_a.csv structure/network_a.csv phi-u-omega/phi_u_omega.csv phi-ad/phi_ad.csv \
          phi-ad/phi_ad_fit.json z-ad/z_ad.csv z-distribution/z_distribution.csv table3/table3.csv table3/table3.md \
          gr/gr.csv signed-forces/signed_forces.csv unsigned-forces/force_tail_fits.csv table1/table1.csv \
-         equilibrium/equilibrium_lines.csv figures.json; do
+         equilibrium/equilibrium_lines.csv profiles/profiles.csv profiles/profile_readings.csv figures.json; do
   [ -s "$work/f/$f" ] && ok || ko "missing $f"
 done
 for g in structure/structure.gp phi-u-omega/phi_u_omega.gp phi-ad/phi_ad.gp z-ad/z_ad.gp table3/table3.gp; do
@@ -63,5 +63,8 @@ if "$adem" figure table3 --min-ad -1 --plans "$plans" --out "$work/n" > /dev/nul
 else [ "$(wc -l < "$work/err")" = 1 ] && grep -q "min-ad" "$work/err" && [ ! -e "$work/n" ] && ok || ko "bad --min-ad: $(cat "$work/err")"; fi
 if "$adem" figure nonsense --plans "$plans" --out "$work/g" > /dev/null 2> "$work/err"; then ko "unknown figure accepted"
 else [ "$(wc -l < "$work/err")" = 1 ] && [ ! -e "$work/g" ] && ok || ko "bad name: $(cat "$work/err")"; fi
+# The figures say which reading and protocol made them.
+grep -q "phi and Z: the surface reading" "$work/log" && grep -q '"reading": "surface"' "$work/f/figures.json" && ok \
+  || ko "the reading is not announced"
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
