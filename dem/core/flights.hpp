@@ -81,6 +81,8 @@ class Flights {
   void reschedule(const Population& pop, double t);
   // The flights whose time has come land (or are rescheduled, when only a periodic-image horizon was due).
   void land_due(Population& pop, ForcePass& pass, EnergyLedger& ledger, RunStats& stats, double t);
+  // Whether step is one at which try_rigid looks for free clusters (every 8th of the quiet time).
+  bool rigid_look_due(std::int64_t step) const { return s_.single && s_.rigid && step % rigid_check_every_ == 0; }
   // Free bound clusters that have moved rigidly for the quiet time take off as rigid bodies (every 8th of the quiet
   // time; the pair list must be fresh).
   void try_rigid(Population& pop, const ForcePass& pass, EnergyLedger& ledger, RunStats& stats, double t,

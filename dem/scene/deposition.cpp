@@ -299,11 +299,12 @@ void Deposition::settle(std::vector<std::pair<std::uint32_t, core::WakeCause>>& 
     else if (touching == 0) off.push_back(i);
   }
   quiet_all_ = all_quiet ? quiet_all_ + dt_ : 0.0;
-  sleep_.fall_asleep(pop_, asleep, box_, ledger_, stats_);
+  // (each room is called only when it has something to do: most steps of a settling packing change nothing)
+  if (!asleep.empty()) sleep_.fall_asleep(pop_, asleep, box_, ledger_, stats_);
   for (std::uint32_t i : off) flights_.maybe_take_off(pop_, i, 0, time_);  // (off: touching nothing)
-  sleep_.wake(pop_, wake, ledger_, g_vec_, stats_);
-  flights_.land_due(pop_, pass_, ledger_, stats_, time_);
-  flights_.try_rigid(pop_, pass_, ledger_, stats_, time_, stats_.steps);
+  if (!wake.empty()) sleep_.wake(pop_, wake, ledger_, g_vec_, stats_);
+  if (!flights_.none()) flights_.land_due(pop_, pass_, ledger_, stats_, time_);
+  if (flights_.rigid_look_due(stats_.steps)) flights_.try_rigid(pop_, pass_, ledger_, stats_, time_, stats_.steps);
 }
 
 void Deposition::check_health(std::uint32_t i) const {
