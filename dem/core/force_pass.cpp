@@ -60,31 +60,6 @@ void ForcePass::build_all(const ParticleStore& p, std::vector<std::uint32_t>& ac
   }
 }
 
-bool ForcePass::stale(const ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box) const {
-  const double lim2 = 0.25 * skin_ * skin_;
-  const PeriodicBox bx = box;
-  if (bx.periodic) {
-    for (std::uint32_t i : active)
-      if (bx.periodic_image(p.x[i] - x_at_build_[i]).squaredNorm() > lim2) return true;
-    return false;
-  }
-  for (std::uint32_t i : active)
-    if ((p.x[i] - x_at_build_[i]).squaredNorm() > lim2) return true;
-  return false;
-}
-
-ForceEvents& ForcePass::evaluate(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
-                                const PassStep& s, EnergyLedger& ledger, const ExternalLoads* loads,
-                                ContactProbe* probe) {
-  // The deposition's case (a periodic box, the particles' weights, nothing observed) compiled apart, without the
-  // tests for the others in its loops; the same source serves both.
-  events_.disturbed.clear();
-  events_.wake.clear();
-  if (box.periodic && !loads && !probe) pass<false>(p, active, box, s, ledger, nullptr, nullptr);
-  else pass<true>(p, active, box, s, ledger, loads, probe);
-  return events_;
-}
-
 template <bool General>
 void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
                             const PassStep& s, EnergyLedger& ledger, const ExternalLoads* loads, ContactProbe* probe) {
@@ -246,6 +221,11 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
   ev.pair_checks = checks;
   ev.evaluations = evaluations;
 }
+
+template void ForcePass::pass<false>(ParticleStore&, const std::vector<std::uint32_t>&, const PeriodicBox&,
+                                     const PassStep&, EnergyLedger&, const ExternalLoads*, ContactProbe*);
+template void ForcePass::pass<true>(ParticleStore&, const std::vector<std::uint32_t>&, const PeriodicBox&,
+                                    const PassStep&, EnergyLedger&, const ExternalLoads*, ContactProbe*);
 
 std::vector<std::uint64_t> ForcePass::sorted_pair_keys() const {
   std::vector<std::uint64_t> keys;

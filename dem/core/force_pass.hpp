@@ -105,7 +105,18 @@ class ForcePass {
   // (beds of a few particles; no grid).
   void build_all(const ParticleStore& p, std::vector<std::uint32_t>& active);
   // An active particle moved by more than half the skin since the list was built.
-  bool stale(const ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box) const;
+  bool stale(const ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box) const {
+    const double lim2 = 0.25 * skin_ * skin_;
+    const PeriodicBox bx = box;
+    if (bx.periodic) {
+      for (std::uint32_t i : active)
+        if (bx.periodic_image(p.x[i] - x_at_build_[i]).squaredNorm() > lim2) return true;
+      return false;
+    }
+    for (std::uint32_t i : active)
+      if ((p.x[i] - x_at_build_[i]).squaredNorm() > lim2) return true;
+    return false;
+  }
   const std::vector<PairEntry>& pairs() const { return pairs_; }
 
   // One evaluation: sets F and T of every active particle (load + contacts), updates the contact table and the
@@ -113,7 +124,15 @@ class ForcePass {
   // wake list). Throws NumericalError when an overlap passes max_overlap.
   ForceEvents& evaluate(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
                        const PassStep& s, EnergyLedger& ledger, const ExternalLoads* loads = nullptr,
-                       ContactProbe* probe = nullptr);
+                       ContactProbe* probe = nullptr) {
+    // The deposition's case (a periodic box, the particles' weights, nothing observed) compiled apart, without the
+    // tests for the others in its loops; the same source serves both.
+    events_.disturbed.clear();
+    events_.wake.clear();
+    if (box.periodic && !loads && !probe) pass<false>(p, active, box, s, ledger, nullptr, nullptr);
+    else pass<true>(p, active, box, s, ledger, loads, probe);
+    return events_;
+  }
   // Contacts of particle i (pairs and floor) in the last evaluation.
   std::uint32_t contacts_of(std::uint32_t i) const { return count_[i]; }
 
