@@ -22,10 +22,8 @@ foreach(module dem equilibrium analysis workflow validation)
     add_subdirectory(${module})
   endif()
 endforeach()
+add_subdirectory(bench)  # adem_bench (the bench's matrices and statistics) and the kernel benchmarks
 add_subdirectory(apps)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)  # kernel benchmarks (built when Google Benchmark is installed)
-endif()
 
 if(ADEM_TESTS)
   enable_testing()

@@ -19,7 +19,7 @@ layers=(
   "workflow:dem/common dem/contact dem/core dem/io dem/scene analysis"
   "validation:dem/common dem/contact dem/core dem/twobody dem/io dem/scene equilibrium analysis workflow"
   "bench:dem/common dem/contact dem/core dem/twobody dem/io dem/scene equilibrium analysis workflow validation"
-  "apps:dem/common dem/contact dem/core dem/twobody dem/io dem/scene equilibrium analysis workflow validation"
+  "apps:dem/common dem/contact dem/core dem/twobody dem/io dem/scene equilibrium analysis workflow validation bench"
 )
 declare -A below
 order=()
