@@ -7,6 +7,7 @@
 # adem_dem is all of them.
 add_library(adem_contact
   common/check.cpp
+  common/spelling.cpp
   contact/material.cpp
   contact/jkr.cpp
   contact/pair.cpp

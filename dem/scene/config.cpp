@@ -12,6 +12,7 @@
 #include <variant>
 
 #include "dem/common/check.hpp"
+#include "dem/common/spelling.hpp"
 #include "dem/contact/pair.hpp"
 #include "dem/contact/scaling.hpp"
 
@@ -75,6 +76,13 @@ std::vector<Key> keys(SceneConfig& c) {
   return out;
 }
 
+// "unknown key", with the closest key name when the name looks mistyped.
+InputError unknown_key(const std::vector<Key>& ks, const std::string& name) {
+  std::vector<std::string> names;
+  for (const auto& k : ks) names.push_back(k.name);
+  return InputError(name, "unknown key" + spelling::did_you_mean(name, names) + " (see `adem deposit --list-keys`)");
+}
+
 const Key* find(const std::vector<Key>& ks, const std::string& name) {
   for (const auto& k : ks)
     if (k.name == name) return &k;
@@ -102,8 +110,9 @@ void assign(const Key& k, const toml::node& v) {
           }
           throw InputError(k.name, "must be an integer");
         } else if constexpr (std::is_same_v<T, bool>) {
-          if (auto x = v.value<bool>()) {
-            *p = *x;
+          // Only a TOML boolean: toml++ would also convert an integer (sleep = 1) to true.
+          if (v.is_boolean()) {
+            *p = *v.value<bool>();
             return;
           }
           throw InputError(k.name, "must be true or false");
@@ -126,7 +135,7 @@ void walk(const toml::table& t, const std::string& prefix, const std::vector<Key
       continue;
     }
     const Key* k = find(ks, full);
-    if (!k) throw InputError(full, "unknown key (see `adem deposit --list-keys`)");
+    if (!k) throw unknown_key(ks, full);
     assign(*k, node);
   }
 }
@@ -171,7 +180,7 @@ void apply_override(SceneConfig& cfg, const std::string& assignment) {
   std::string value = trim(assignment.substr(eq + 1));
   const auto ks = keys(cfg);
   const Key* k = find(ks, key);
-  if (!k) throw InputError(key, "unknown key (see `adem deposit --list-keys`)");
+  if (!k) throw unknown_key(ks, key);
   // Bare words are strings (mode=stream); everything else is parsed as a TOML value.
   if (std::holds_alternative<std::string*>(k->target) && !value.empty() && value.front() != '"') value = '"' + value + '"';
   if (value == "nan" || value == "+nan" || value == "-nan") value = "nan";

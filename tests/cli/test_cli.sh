@@ -104,5 +104,22 @@ if "$adem" deposit --set deposition.count=20 --out "$work/complete" --quiet 2>"$
 if "$adem" contact collide --help | grep -q -- "--work-of-adhesion"; then passed=$((passed+1)); else
   echo "FAIL: --help"; fail=$((fail+1)); fi
 
+# The first word: an unknown command is named with the closest one (one line, exit 2); `adem help CMD` is
+# `adem CMD --help`.
+"$adem" depositt >"$work/stdout" 2>"$work/stderr"; rc=$?
+if [ "$rc" -eq 2 ] && [ "$(wc -l <"$work/stderr")" -eq 1 ] && grep -q "unknown command 'depositt' (did you mean 'deposit'?)" "$work/stderr"
+then passed=$((passed+1)); else echo "FAIL: adem depositt (rc=$rc): $(cat "$work/stderr")"; fail=$((fail+1)); fi
+"$adem" nonsense >"$work/stdout" 2>"$work/stderr"; rc=$?
+if [ "$rc" -eq 2 ] && ! grep -q "did you mean" "$work/stderr"; then passed=$((passed+1)); else
+  echo "FAIL: adem nonsense (rc=$rc): $(cat "$work/stderr")"; fail=$((fail+1)); fi
+if "$adem" help deposit 2>&1 | grep -q -- "--set"; then passed=$((passed+1)); else
+  echo "FAIL: adem help deposit does not print the deposit options"; fail=$((fail+1)); fi
+# A mistyped scene key is answered with the key meant.
+expect_deposit_error "mistyped key"         --set material.restitutio=0.5
+if grep -q "did you mean 'material.restitution'?" "$work/stderr"; then passed=$((passed+1)); else
+  echo "FAIL: no 'did you mean' for material.restitutio: $(cat "$work/stderr")"; fail=$((fail+1)); fi
+printf '[run]\nsleep = 1\n' > "$work/int_bool.toml"
+expect_deposit_error "integer for a boolean" --config "$work/int_bool.toml"
+
 echo "$passed passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -5,4 +5,5 @@ adem_test(test_contact unit adem_dem SOURCES
   test_model.cpp
   test_pair.cpp
   test_scaling.cpp
+  test_spelling.cpp
 )

@@ -117,6 +117,30 @@ TEST_CASE("bad keys and values give one error naming the key and the range", "[c
   CHECK(error_of([&] { load_toml(c, broken); }).find("adem_scene_broken.toml:1") != std::string::npos);
 }
 
+TEST_CASE("a mistyped key is answered with the closest key; a wrong TOML type is an error, not a cast", "[config]") {
+  SceneConfig c;
+  // One letter off, two letters swapped: the intended key is named.
+  CHECK(error_of([&] { apply_override(c, "material.restitutio=0.5"); }) ==
+        "material.restitutio: unknown key (did you mean 'material.restitution'?) (see `adem deposit --list-keys`)");
+  CHECK(error_of([&] { apply_override(c, "run.selep=true"); }).find("did you mean 'run.sleep'?") != std::string::npos);
+  const auto typo = write("adem_scene_typo.toml", "[deposition]\nvelocty = 3\n");
+  CHECK(error_of([&] { load_toml(c, typo); }).find("did you mean 'deposition.velocity'?") != std::string::npos);
+  // Nothing close: no guess.
+  CHECK(error_of([&] { apply_override(c, "particle.colour=3"); }).find("did you mean") == std::string::npos);
+  // sleep = 1 is an integer, not a boolean (toml++ alone would read it as true).
+  const auto integer = write("adem_scene_int_bool.toml", "[run]\nsleep = 1\n");
+  CHECK(error_of([&] { load_toml(c, integer); }) == "run.sleep: must be true or false");
+  const auto boolean = write("adem_scene_bool.toml", "[run]\nsleep = false\n");
+  c = SceneConfig{};
+  load_toml(c, boolean);
+  CHECK_FALSE(c.run.sleep);
+  // A string where a number belongs, a number where a string belongs.
+  const auto text = write("adem_scene_text.toml", "[particle]\nradius = \"1e-6\"\n");
+  CHECK(error_of([&] { load_toml(c, text); }).rfind("particle.radius:", 0) == 0);
+  const auto number = write("adem_scene_number.toml", "[deposition]\nmode = 3\n");
+  CHECK(error_of([&] { load_toml(c, number); }) == "deposition.mode: must be a string");
+}
+
 TEST_CASE("the resolved scene printed as TOML reads back to the same scene", "[config]") {
   SceneConfig c;
   apply_override(c, "particle.radius=5e-6");
