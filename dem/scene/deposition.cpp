@@ -289,7 +289,10 @@ void Deposition::settle(std::vector<std::pair<std::uint32_t, core::WakeCause>>& 
   core::ParticleStore& p = pop_.p;
   const bool sleep_on = cfg_.run.sleep;
   bool all_quiet = true;
-  std::vector<std::uint32_t> asleep, off;
+  std::vector<std::uint32_t>& asleep = ripe_;
+  std::vector<std::uint32_t>& off = untouched_;
+  asleep.clear();
+  off.clear();
   for (std::uint32_t i : pop_.active) {
     check_health(i);
     sleep_.update_quiet(p, i, dt_);

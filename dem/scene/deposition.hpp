@@ -120,6 +120,7 @@ class Deposition {
   double next_release_time_ = 0.0;
   std::int64_t next_release_ = 0;
   double quiet_all_ = 0.0;  // full runs: how long the whole scene has been quiet
+  std::vector<std::uint32_t> ripe_, untouched_;  // settle's lists of the step, kept to reuse their storage
   bool converged_ = false;
   RunStats stats_;
 };
