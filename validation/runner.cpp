@@ -1,5 +1,6 @@
 #include "validation/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -48,18 +49,24 @@ std::string tol(const Check& c) {
 }
 }  // namespace
 
+// The quantity column is as wide as its longest entry: a quantity is never cut.
 std::string table(const std::vector<CaseResult>& r) {
-  std::ostringstream os;
-  char line[512];
-  std::snprintf(line, sizeof line, "%-25s %-66s %12s %12s %11s %s\n", "case", "quantity", "expected", "measured",
-                "tolerance", "pass");
-  os << line;
+  std::size_t width = std::string("quantity").size();
   for (const auto& cr : r)
-    for (const auto& c : cr.checks) {
-      std::snprintf(line, sizeof line, "%-25s %-66.66s %12s %12s %11s %s\n", cr.name.c_str(), c.quantity.c_str(),
-                    num(c.expected).c_str(), num(c.measured).c_str(), tol(c).c_str(), c.pass ? "yes" : "NO");
-      os << line;
-    }
+    for (const auto& c : cr.checks) width = std::max(width, c.quantity.size());
+  std::ostringstream os;
+  auto row = [&](const std::string& name, const std::string& quantity, const std::string& expected,
+                 const std::string& measured, const std::string& tolerance, const std::string& pass) {
+    char cells[256];
+    std::snprintf(cells, sizeof cells, " %12s %12s %11s %s\n", expected.c_str(), measured.c_str(), tolerance.c_str(),
+                  pass.c_str());
+    os << name << std::string(name.size() < 26 ? 26 - name.size() : 1, ' ') << quantity
+       << std::string(width - quantity.size(), ' ') << cells;
+  };
+  row("case", "quantity", "expected", "measured", "tolerance", "pass");
+  for (const auto& cr : r)
+    for (const auto& c : cr.checks)
+      row(cr.name, c.quantity, num(c.expected), num(c.measured), tol(c), c.pass ? "yes" : "NO");
   return os.str();
 }
 
