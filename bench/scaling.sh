@@ -23,7 +23,7 @@ run() {  # run STUDY N L_over_rp
   local L
   L=$(awk -v l="$lr" -v r="$r" 'BEGIN { printf "%.17g", l * r }')
   /usr/bin/time -v -o "$dir.time" "$adem" deposit --set deposition.count="$n" --set deposition.box_length="$L" \
-    --set deposition.release_height=8e-5 --set run.seed=1 --out "$dir" --quiet
+    --set deposition.release_height=8e-5 --set run.seed=1 --out "$dir" --quiet --force
   local rss
   rss=$(awk -F: '/Maximum resident set size/ { gsub(/ /, "", $2); print $2 }' "$dir.time")
   local cpu

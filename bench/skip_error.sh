@@ -16,7 +16,7 @@ echo "mode,seed,wall_s,particle_steps,volume_fraction,coordination_number" > "$o
 run() {  # run NAME SEED extra-args...
   local name=$1 seed=$2; shift 2
   local dir="$out/$name-$seed"
-  "$adem" deposit $common --set run.seed="$seed" "$@" --out "$dir" --quiet
+  "$adem" deposit $common --set run.seed="$seed" "$@" --out "$dir" --quiet --force
   python3 - "$name" "$seed" "$dir" >> "$out/skip_error.csv" <<'PY'
 import json, sys
 name, seed, d = sys.argv[1:4]

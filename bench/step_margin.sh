@@ -30,7 +30,7 @@ for name in $only; do
       status=ok
       # shellcheck disable=SC2086
       timeout "$limit" "$adem" deposit ${scenes[$name]} --set run.time_step_fraction="$f" --set run.seed="$seed" \
-        --set run.energy_budget=true --out "$dir" --quiet >/dev/null 2>"$dir.err" || status=failed
+        --set run.energy_budget=true --out "$dir" --quiet --force >/dev/null 2>"$dir.err" || status=failed
       if [[ $status == failed && ! -f $dir/summary.json ]]; then
         grep -q . "$dir.err" && status="error: $(head -1 "$dir.err" | tr ',' ';')" || status="not at rest after ${limit} s"
         echo "$name,$f,$seed,$status,,,,," >> "$out/step_margin.csv"

@@ -11,7 +11,7 @@ echo "== contact laws (adem demo)"
 echo "== the paper's figures and tables, quick variant (adem figure all --quick)"
 "$adem" figure all --quick --out "$out/figures"
 echo "== paper case a at full size: r_p = 1 um, U0 = 0.5 m/s, w = 30 mJ/m^2, N = 1000 (adem deposit)"
-"$adem" deposit --out "$out/case-a"
+"$adem" deposit --out "$out/case-a" --force
 echo "== analysis of case a (adem analyze)"
 "$adem" analyze "$out/case-a/packing.h5" --out "$out/case-a/analysis"
 echo "== validation, quick set (adem validate --quick)"

@@ -31,6 +31,7 @@ struct DepositOptions {
   bool dry_run = false;
   bool list_keys = false;
   bool resume = false;
+  bool force = false;
   bool quiet = false;
   double until = 0.0;  // 0 = no stop before the packing is at rest (or run.max_time)
   double log_interval = 60.0;  // stderr not a terminal: a progress line every this many wall seconds (0 = none)
@@ -64,6 +65,10 @@ void run_deposit(const DepositOptions& o) {
     throw InputError("log-interval", "must be a wall time >= 0 s (0 = no progress lines)");
   const fs::path dir = o.out;
   const fs::path ckpt = dir / "checkpoint.bin";
+  // A finished run is not overwritten by accident: its summary.json marks it (a folder with only a checkpoint or a
+  // case.toml is a run in progress, which --resume continues and a sweep fills).
+  if (!o.resume && !o.force && fs::exists(dir / "summary.json"))
+    throw InputError("out", dir.string() + " holds a finished run (summary.json); --force replaces it");
 
   scene::Deposition dep(cfg);  // validates the time step before anything is written
   if (o.resume) {
@@ -137,6 +142,7 @@ void register_deposit(CLI::App& app) {
   c->add_flag("--dry-run", o->dry_run, "Print the resolved scene (TOML) and exit");
   c->add_flag("--list-keys", o->list_keys, "List every scene key with its meaning");
   c->add_flag("--resume", o->resume, "Continue from OUT/checkpoint.bin (written with run.checkpoint_interval)");
+  c->add_flag("--force", o->force, "Replace a finished run in OUT (without it, a folder with a summary.json is refused)");
   c->add_flag("--quiet", o->quiet, "No progress line and no summary on the terminal");
   c->add_option("--log-interval", o->log_interval,
                 "When stderr is not a terminal: a progress line every S wall seconds (default 60; 0 = none)");

@@ -111,7 +111,8 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
   });
 }
 
-Checkpoint read_checkpoint(const std::filesystem::path& file, const std::function<bool(const std::string&)>& belongs) {
+Checkpoint read_checkpoint(const std::filesystem::path& file,
+                           const std::function<std::string(const std::string&)>& mismatch) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError("resume", "cannot read the checkpoint " + file.string());
   char m[8];
@@ -127,8 +128,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const std::functio
   };
   Checkpoint c;
   c.scene = get_str(in);
-  if (!belongs(c.scene))
-    throw InputError("resume", "the checkpoint " + file.string() + " belongs to a different scene configuration");
+  if (const std::string differs = mismatch(c.scene); !differs.empty())
+    throw InputError("resume", "the checkpoint " + file.string() + " belongs to a different scene: " + differs);
   get(in, c.time);
   get(in, c.next_release_time);
   get(in, c.next_release);

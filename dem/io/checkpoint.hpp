@@ -43,8 +43,10 @@ struct Checkpoint {
 };
 
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c);
-// Reads a checkpoint whose scene identity `belongs` accepts (InputError "resume" otherwise, or when the file is
-// not a checkpoint or is truncated).
-Checkpoint read_checkpoint(const std::filesystem::path& file, const std::function<bool(const std::string&)>& belongs);
+// Reads a checkpoint of this scene: `mismatch` takes the stored scene identity and says how it differs from the
+// scene being resumed ("" = it is this scene). InputError "resume" naming the difference otherwise, or when the
+// file is not a checkpoint or is truncated.
+Checkpoint read_checkpoint(const std::filesystem::path& file,
+                           const std::function<std::string(const std::string&)>& mismatch);
 
 }  // namespace adem::io

@@ -300,6 +300,22 @@ std::string scene_identity(const SceneConfig& cfg) {
   return j.dump();
 }
 
+std::string scene_identity_difference(const std::string& stored, const std::string& current) {
+  if (stored == current) return {};
+  const nlohmann::json a = nlohmann::json::parse(stored, nullptr, false);
+  const nlohmann::json b = nlohmann::json::parse(current, nullptr, false);
+  if (!a.is_object() || !b.is_object()) return "its scene record cannot be read";
+  std::string out;
+  for (const auto& [table, fields] : b.items())
+    for (const auto& [field, now] : fields.items()) {
+      const bool has = a.contains(table) && a[table].contains(field);
+      if (has && a[table][field] == now) continue;
+      out += (out.empty() ? "" : ", ") + table + "." + field + " = " + (has ? a[table][field].dump() : "?") +
+             " there, " + now.dump() + " here";
+    }
+  return out.empty() ? "its scene record differs" : out;
+}
+
 SceneConfig legacy_defaults() {
   SceneConfig cfg;
   // run.sleep_periods appeared on 2026-12-18 with the default 2 (the fixed quiet time until then) and became 1 on

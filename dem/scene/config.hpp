@@ -76,6 +76,9 @@ std::string scene_identity(const SceneConfig& cfg);
 // legacy_defaults(), so that keys added since compare at the values the run had. An unknown or mistyped key, or text
 // that is not such JSON, gives an empty string (which matches no identity).
 std::string scene_identity_read_back(const std::string& stored);
+// How a stored identity (read back) differs from the current one, key by key ("material.restitution = 0.5 there,
+// 0.6 here, ..."); "" when they are the same scene.
+std::string scene_identity_difference(const std::string& stored, const std::string& current);
 // What the keys an older file does not have stood for when it was written: the defaults, except where a key's
 // default changed after the key was added (run.sleep_periods: 2, the quiet time before 2026-12-19). Older scene
 // files, checkpoints and sweep cases are read into this, so that they keep meaning the scene they ran.

@@ -71,7 +71,7 @@ expect_deposit_error "jkr solver not known" --set run.jkr_solver=fast
 logged=$(grep -c "^adem: progress: released [0-9]*/1000 " "$work/logged.err")
 if [ "$logged" -ge 1 ] && [ "$(grep -vc "^adem: progress:" "$work/logged.err")" = 0 ]; then passed=$((passed+1)); else
   echo "FAIL: expected progress lines (and nothing else) on a redirected stderr: $(head -3 "$work/logged.err")"; fail=$((fail+1)); fi
-"$adem" deposit --set deposition.count=300 --log-interval 0.4 --quiet --out "$work/logged" >/dev/null 2>"$work/quiet.err"
+"$adem" deposit --set deposition.count=300 --log-interval 0.4 --quiet --out "$work/logged-quiet" >/dev/null 2>"$work/quiet.err"
 if [ ! -s "$work/quiet.err" ]; then passed=$((passed+1)); else
   echo "FAIL: --quiet still printed: $(head -2 "$work/quiet.err")"; fail=$((fail+1)); fi
 
@@ -100,6 +100,15 @@ fi
 if "$adem" deposit --set deposition.count=20 --out "$work/complete" --quiet 2>"$work/stderr" &&
    grep -q '"converged": true' "$work/complete/summary.json"; then passed=$((passed+1)); else
   echo "FAIL: complete deposition"; cat "$work/stderr"; fail=$((fail+1)); fi
+# A finished run is not overwritten without --force: one line, exit 2, its files untouched; with --force it is.
+before=$(cat "$work/complete/summary.json")
+"$adem" deposit --set deposition.count=10 --out "$work/complete" --quiet >"$work/stdout" 2>"$work/stderr"; rc=$?
+if [ "$rc" -eq 2 ] && [ "$(wc -l <"$work/stderr")" -eq 1 ] && grep -q -- "--force replaces it" "$work/stderr" &&
+   [ "$(cat "$work/complete/summary.json")" = "$before" ]; then passed=$((passed+1)); else
+  echo "FAIL: a finished run was not protected (rc=$rc): $(cat "$work/stderr")"; fail=$((fail+1)); fi
+if "$adem" deposit --set deposition.count=10 --out "$work/complete" --quiet --force 2>"$work/stderr" &&
+   grep -q '"count": 10' "$work/complete/summary.json"; then passed=$((passed+1)); else
+  echo "FAIL: --force did not replace the run: $(cat "$work/stderr")"; fail=$((fail+1)); fi
 
 if "$adem" contact collide --help | grep -q -- "--work-of-adhesion"; then passed=$((passed+1)); else
   echo "FAIL: --help"; fail=$((fail+1)); fi
