@@ -170,4 +170,28 @@ Matrix dense_matrix(bool quick) {
   return m;
 }
 
+// The random-close corner (Ad < 0.1), where the figures release a stream (docs/reproduction.md, "The protocol and
+// the reading of the slab"): the quick grid's lowest-Ad point, r_p = 50 µm, U0 = 1 m/s, ω = 5 mJ/m² (Ad = 0.04),
+// in stream release, N = 100 in L = 10 r_p (a packing ~4 d high) with the low release height of the other scenes.
+// Impacts here are captured but the weak adhesion lets the packing creep and the bed is woken again and again, so
+// the sleep rule, the analytic and the rigid flights are measured where they act least alike to the sticking
+// scene. The reference is the sticking scene's full run (sleep and flights off, half the default step); at
+// N = 50 it costs about 2.2 times a default run (12.8 s against 5.8 s, one seed). The rows: shared_rows, with the
+// rigid flights off as a row of its own.
+Matrix corner_matrix(bool quick) {
+  Matrix m;
+  const scene::SceneConfig defaults;
+  const double r = 50.0 * defaults.particle.radius;  // 50 µm
+  m.scene = {"particle.radius=" + num(r), "deposition.velocity=1", "material.work_of_adhesion=0.005",
+             "deposition.mode=stream", "deposition.count=" + std::to_string(quick ? 24 : 100),
+             "deposition.box_length=" + num(10.0 * r), "deposition.release_height=" + num(4.0 * r)};
+  m.reference = settings_matrix(false).reference;
+  m.seeds = quick ? 2 : 64;
+  m.case_a = false;
+  m.settings = shared_rows(quick);
+  m.settings.push_back({"no-rigid-flight", "single analytic flights only (no rigid flights of bound clusters)",
+                        {"run.rigid_flight=false"}, false});
+  return m;
+}
+
 }  // namespace adem::bench

@@ -1,6 +1,7 @@
 // The bench's matrices: a scene, its converged full reference and the rows of engine settings run against it
 // (adem bench, bench/matrix_run.cpp; docs/benchmarks.md). Three scenes: the sticking one (`settings`, every impact sticks
-// at first contact), the rebounding one (`rebound`) and the dense one (`dense`, captured particles roll into place).
+// at first contact), the rebounding one (`rebound`), the dense one (`dense`, captured particles roll into place) and
+// the random-close corner (`corner`, Ad = 0.04 in stream release).
 #pragma once
 
 #include <string>
@@ -35,5 +36,6 @@ std::string num(double v);
 Matrix settings_matrix(bool quick);
 Matrix rebound_matrix(bool quick);
 Matrix dense_matrix(bool quick);
+Matrix corner_matrix(bool quick);
 
 }  // namespace adem::bench

@@ -265,7 +265,8 @@ struct Prepared {
 Prepared prepare(const Options& o, const std::string& name) {
   Prepared p{name,
              name == "rebound" ? rebound_matrix(o.quick)
-             : name == "dense" ? dense_matrix(o.quick)
+             : name == "dense"  ? dense_matrix(o.quick)
+             : name == "corner" ? corner_matrix(o.quick)
                                : settings_matrix(o.quick),
              {}};
   Matrix& m = p.m;
@@ -667,11 +668,11 @@ void write_combined(const std::string& name, const std::vector<std::pair<std::st
 
 void run(const Options& o, const io::Provenance& made_by, const Report& report) {
   if (o.out.empty()) throw InputError("out", "is required (the output directory)");
-  const std::vector<std::string> single = {"settings", "rebound", "dense"};
+  const std::vector<std::string> single = {"settings", "rebound", "dense", "corner"};
   const bool is_single = std::find(single.begin(), single.end(), o.matrix) != single.end();
   if (!is_single && o.matrix != "both" && o.matrix != "all")
     throw InputError("matrix", "unknown matrix '" + o.matrix +
-                                   "' (allowed: settings, rebound, dense, both, all; scaling is bench/scaling.sh)");
+                                   "' (allowed: settings, rebound, dense, corner, both, all; scaling is bench/scaling.sh)");
   if (o.seeds != -1 && (o.seeds < 1 || o.seeds > 2000))
     throw InputError("seeds", "must be in [1, 2000], got " + std::to_string(o.seeds));
   if (o.jobs < 1 || o.jobs > 64) throw InputError("jobs", "must be in [1, 64], got " + std::to_string(o.jobs));

@@ -26,7 +26,7 @@ void register_bench(CLI::App& app) {
   c->add_option("--jobs", o->options.jobs, "Runs side by side, one thread each (default 2)");
   c->add_option("--matrix", o->options.matrix,
                 "Matrix: settings (sticking scene, every skip), rebound (rebounding scene), dense (Ad = 4.8, "
-                "captured particles rolling into place), both (settings and rebound, and one front over the "
+                "captured particles rolling into place), corner (Ad = 0.04 in stream release), both (settings and rebound, and one front over the "
                 "settings they share) or all (the three and one front); the scaling study is bench/scaling.sh");
   c->add_option("--set", o->options.sets, "Override a key of the bench scene: --set deposition.count=60 (repeatable)");
   c->add_option("--out", o->options.out, "Output directory: bench.json, bench.md, reference/ (cached reference runs)");

@@ -141,6 +141,32 @@ TEST_CASE("adem bench --matrix rebound --quick: the rebounding scene against a c
         rows.at(0).at("collision_error").at("max_abs_delta_restitution").get<double>());
 }
 
+TEST_CASE("adem bench --matrix corner --quick: the random-close corner in stream release against a full run",
+          "[bench]") {
+  const fs::path dir = fs::path(ADEM_BENCH_WORK) / "corner";
+  fs::remove_all(dir);
+  REQUIRE(run("bench --matrix corner --quick --out " + dir.string()) == 0);
+  std::ifstream in(dir / "bench.json");
+  const json b = json::parse(in);
+  CHECK(b.at("matrix") == "corner");
+  // The quick grid's lowest-Ad point (r_p = 50 µm, U0 = 1 m/s, ω = 5 mJ/m²) in the figures' protocol there.
+  const json& scene = b.at("scene");
+  CHECK(scene.at("particle").at("radius").get<double>() == Approx(5e-5).epsilon(1e-12));
+  CHECK(scene.at("material").at("work_of_adhesion").get<double>() == Approx(0.005).epsilon(1e-12));
+  CHECK(scene.at("deposition").at("mode") == "stream");
+  // The reference integrates everything (no particle-step skipped); every default run skips some.
+  const json& ref = b.at("reference");
+  CHECK(ref.at("particle_steps_skipped").get<double>() == 0.0);
+  CHECK(ref.at("skip_factor").get<double>() == Approx(1.0));
+  const json& rows = b.at("settings");
+  std::vector<std::string> names;
+  for (const auto& r : rows) names.push_back(r.at("name").get<std::string>());
+  CHECK(names == std::vector<std::string>{"default", "dt*2", "stiffness/10", "no-rigid-flight"});
+  CHECK(rows.at(0).at("particle_steps_skipped").get<double>() > 0.0);
+  // The rigid flights of bound clusters, a skip of this corner, off as a row of its own.
+  CHECK(rows.at(3).at("overrides") == json::array({"run.rigid_flight=false"}));
+}
+
 TEST_CASE("adem bench --matrix all --quick: the dense scene and two fronts over the settings of the three", "[bench]") {
   const fs::path dir = fs::path(ADEM_BENCH_WORK) / "all";
   fs::remove_all(dir);
