@@ -11,7 +11,7 @@ set_tests_properties(figure_contract PROPERTIES LABELS regression)
 add_test(NAME calibrate_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate.sh $<TARGET_FILE:adem>)
 set_tests_properties(calibrate_contract PROPERTIES LABELS regression)
 # The README's tour: every example command run as shown, its printed lines compared with the README's (about
-# 3 minutes of one core, most of it the r_p = 50 um deposit).
+# 5 minutes of one core, most of it the r_p = 50 um deposit and the calibration sweep).
 add_test(NAME readme_tour COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_readme_tour.sh $<TARGET_FILE:adem>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(readme_tour PROPERTIES LABELS regression)

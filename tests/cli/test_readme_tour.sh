@@ -7,8 +7,8 @@
 # on which of the parallel cases ends first) and its wall-time column. A block whose shown output has an
 # "adem: error:" line expects a non-zero exit, every other one exit 0.
 # Left out, with the reason printed: the hours-long runs (`figure all` without --quick at the paper's sizes),
-# `figure all --quick` (5 minutes; the figure test runs its plans), `bench` (its table elides columns; tests/bench
-# runs it) and `calibrate` (it needs a calibration sweep first; docs/parameters.md has the recipe).
+# `figure all --quick` (5 minutes; the figure test runs its plans) and `bench` (its table elides columns; tests/bench
+# runs it).
 # Usage: test_readme_tour.sh path/to/adem SOURCE_DIR (the README's commands name files of the source tree, e.g.
 # validation/plans/smoke.toml, as run from its top folder)
 set -u
@@ -69,7 +69,6 @@ run_block() {  # run_block "command" expected-file
     "adem figure all --min-ad"* | "adem figure all --out"*) echo "skip (hours at the paper's sizes): $cmd"; skipped=$((skipped+1)); return ;;
     "adem figure all --quick"*) echo "skip (5 minutes; tests/cli/test_figure.sh runs the figure plans): $cmd"; skipped=$((skipped+1)); return ;;
     "adem bench"*) echo "skip (the README's table elides columns; tests/bench runs it): $cmd"; skipped=$((skipped+1)); return ;;
-    "adem calibrate"*) echo "skip (needs a calibration sweep; docs/parameters.md): $cmd"; skipped=$((skipped+1)); return ;;
   esac
   local args=${cmd#adem }
   # shellcheck disable=SC2086  # the README's words, split as a shell would
