@@ -117,7 +117,7 @@ TEST_CASE("bad keys and values give one error naming the key and the range", "[c
   CHECK(error_of([&] { load_toml(c, broken); }).find("adem_scene_broken.toml:1") != std::string::npos);
 }
 
-TEST_CASE("a mistyped key is answered with the closest key; a wrong TOML type is an error, not a cast", "[config]") {
+TEST_CASE("a mistyped key is answered with the closest key, and a wrong TOML type is an error, not a cast", "[config]") {
   SceneConfig c;
   // One letter off, two letters swapped: the intended key is named.
   CHECK(error_of([&] { apply_override(c, "material.restitutio=0.5"); }) ==
