@@ -1,6 +1,7 @@
 // adem deposit: the paper's deposition scene → packing.h5 (+ .xdmf) and summary.json.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -90,11 +91,14 @@ void run_deposit(const DepositOptions& o) {
   const bool log = !o.quiet && !tty && o.log_interval > 0.0;
   const auto wall0 = std::chrono::steady_clock::now();
   double last_log = 0.0;
+  constexpr double first_log = 10.0;  // s
   auto progress = [&](const scene::Progress& p) {
     if (!tty && !log) return;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     if (log) {
-      if (wall - last_log < o.log_interval) return;
+      // The first line early (after at most 10 s), so a long job does not start silently; then every interval.
+      const double interval = last_log == 0.0 ? std::min(first_log, o.log_interval) : o.log_interval;
+      if (wall - last_log < interval) return;
       last_log = wall;
       std::fprintf(stderr, "adem: progress: released %lld/%lld  t = %.6g s  active %lld  asleep %lld  wall %.0f s\n",
                    static_cast<long long>(p.released), static_cast<long long>(p.total), p.time,
@@ -145,7 +149,8 @@ void register_deposit(CLI::App& app) {
   c->add_flag("--force", o->force, "Replace a finished run in OUT (without it, a folder with a summary.json is refused)");
   c->add_flag("--quiet", o->quiet, "No progress line and no summary on the terminal");
   c->add_option("--log-interval", o->log_interval,
-                "When stderr is not a terminal: a progress line every S wall seconds (default 60; 0 = none)");
+                "When stderr is not a terminal: a progress line every S wall seconds (default 60, the first after at "
+                "most 10 s; 0 = none)");
   c->add_option("--until", o->until,
                 "Stop once the simulated time passes T [s], at rest or not (e.g. to take a resumed run to a moment)");
   c->callback([o] { run_deposit(*o); });
