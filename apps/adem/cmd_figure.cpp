@@ -114,9 +114,12 @@ struct Context {
     // Ad is nominal. Said, not changed (docs/deposition.md).
     std::size_t over = 0;
     double worst = 0.0;
+    std::string which;
     for (const auto& c : p.cases) {
       const double du = scene::gravity_velocity_increment(c.config.deposition);
-      if (du > scene::paper_velocity_increment_max) ++over;
+      if (du > scene::paper_velocity_increment_max) {
+        if (++over <= 8) which += " " + workflow::case_folder(c.index) + (c.label.empty() ? "" : " (" + c.label + ")");
+      }
       worst = std::max(worst, du);
     }
     if (over > 0) {
@@ -124,7 +127,8 @@ struct Context {
       std::snprintf(pct, sizeof pct, "%.1f", 100.0 * worst);
       plan_notes[name].push_back("plan " + name + ": " + std::to_string(over) + " of " + std::to_string(p.cases.size()) +
                                  " cases fall with a gravity velocity increment dU above the paper's 4 % (up to " +
-                                 pct + " %; their impacts are faster than U0)");
+                                 pct + " %; their impacts are faster than U0):" + which +
+                                 (over > 8 ? " and " + std::to_string(over - 8) + " more" : ""));
     }
     return ran.emplace(name, std::make_pair(std::move(p), dir)).first->second;
   }
