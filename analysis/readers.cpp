@@ -14,6 +14,7 @@
 #include "dem/common/check.hpp"
 #include "dem/common/error.hpp"
 #include "dem/io/h5.hpp"
+#include "dem/io/input_file.hpp"
 #include "dem/io/packing_schema.hpp"
 
 namespace adem::analysis {
@@ -569,7 +570,7 @@ Format detect_format(const fs::path& path) {
 }
 
 LoadedPacking read_packing(const fs::path& path, const ReadOptions& o) {
-  if (!fs::exists(path)) throw InputError("", path.string() + ": no such file");
+  io::require_file("", path, "a packing file");
   const Format f = o.format == Format::automatic ? detect_format(path) : o.format;
   switch (f) {
     case Format::h5: return read_h5(path, o);

@@ -13,6 +13,7 @@
 
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
+#include "dem/io/input_file.hpp"
 
 namespace adem::workflow {
 
@@ -157,7 +158,7 @@ std::string config_value(const scene::SceneConfig& cfg, const std::string& key) 
 }
 
 SweepPlan load_plan(const fs::path& file, bool quick) {
-  if (!fs::exists(file)) throw InputError("plan", "cannot read the plan file " + file.string());
+  io::require_file("plan", file, "the plan file");
   toml::table t;
   try {
     t = toml::parse_file(file.string());

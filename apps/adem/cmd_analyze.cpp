@@ -16,6 +16,7 @@
 #include "dem/common/check.hpp"
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
+#include "dem/io/input_file.hpp"
 #include "plot.hpp"
 
 namespace adem::cli {
@@ -317,7 +318,7 @@ void run_analyze(const AnalyzeOptions& o) {
   for (std::size_t index = 0; index < o.files.size(); ++index) {
     const std::string& file = o.files[index];
     const fs::path path = file;
-    if (!fs::exists(path)) throw InputError("", file + ": no such file");
+    io::require_file("", path, "a packing (or summary.json) file");
     const an::Format f = ro.format == an::Format::automatic ? an::detect_format(path) : ro.format;
     if (f == an::Format::summary) {
       runs.push_back(an::read_summary(path));

@@ -15,8 +15,9 @@
 #include "dem/common/check.hpp"
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
-#include "dem/scene/packing_file.hpp"
+#include "dem/io/input_file.hpp"
 #include "dem/scene/deposition.hpp"
+#include "dem/scene/packing_file.hpp"
 #include "workflow/run_summary.hpp"
 
 namespace adem::cli {
@@ -41,7 +42,7 @@ struct DepositOptions {
 scene::SceneConfig build_config(const DepositOptions& o) {
   scene::SceneConfig cfg;
   if (!o.config.empty()) {
-    if (!fs::exists(o.config)) throw InputError("config", "cannot read the scene file " + o.config);
+    io::require_file("config", o.config, "the scene file");
     scene::load_toml(cfg, o.config);
   }
   for (const auto& s : o.sets) scene::apply_override(cfg, s);

@@ -44,6 +44,8 @@ expect_error "no box"                    "--box"                 "$work/nobox.cs
 expect_error "wrong box (unit mix-up)"   "--box: wrong box"      "$dump" --box 2e-6,2e-6
 expect_error "malformed box"             "--box"                 "$work/nobox.csv" --box 1,2,3
 expect_error "missing file"              "no such file"          "$work/none.csv"
+mkdir -p "$work/run-folder" && touch "$work/run-folder/packing.h5"
+expect_error "a folder for a file"       "is a folder, not a packing (or summary.json) file (it holds packing.h5)" "$work/run-folder"
 expect_error "unknown format"            "--format"              "$dump" --format pdb
 expect_error "wrong forced format"       "missing column"        "$dump" --format csv
 expect_error "bad fit range"             "--fit-range"           "$dump" --fit-range small=2,1

@@ -53,6 +53,9 @@ printf '[deposition]\ncount = 10\nspeed = 3\n' > "$work/bad.toml"
 expect_deposit_error "unknown key"          --set particle.colour=red
 expect_deposit_error "unknown key in file"  --config "$work/bad.toml"
 expect_deposit_error "unreadable file"      --config "$work/missing.toml"
+expect_deposit_error "a folder for a file"  --config "$work"
+if grep -q "is a folder, not the scene file" "$work/stderr"; then passed=$((passed+1)); else
+  echo "FAIL: --config FOLDER not said so: $(cat "$work/stderr")"; fail=$((fail+1)); fi
 expect_deposit_error "negative radius"      --set particle.radius=-1e-6
 expect_deposit_error "restitution above 1"  --set material.restitution=1.5
 # A scene error names the dotted key as the user wrote it (not an option name).
