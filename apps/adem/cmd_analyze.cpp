@@ -119,7 +119,7 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
                               "coordination number Z", "P(Z)");
     s += "set style fill solid 0.45 border -1\nset boxwidth 0.7\nset xrange [-0.5:" +
          num(static_cast<double>(c.distribution.size()) + 0.5) + "]\nset yrange [0:*]\nset xtics 1\n";
-    s += "plot " + q(dir / "pz.csv") + " every ::1 using 1:3 with boxes lc rgb \"#1f77b4\" title \"geometric Z\"";
+    s += "plot " + q("pz.csv") + " every ::1 using 1:3 with boxes lc rgb \"#1f77b4\" title \"geometric Z\"";
     if (c.has_force_contacts)
       s += ", \"\" every ::1 using 1:6 with linespoints pt 7 lc rgb \"#2ca02c\" title \"force-bearing contacts\"";
     if (c.normal_fit.ok) {
@@ -141,7 +141,7 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
     // Marks at the distances the paper discusses: contact d, √3 d (edge-sharing triangles), 2 d (chains).
     for (const double m : {1.0, std::sqrt(3.0), 2.0})
       s += "set arrow from " + num(m) + ",graph 0 to " + num(m) + ",graph 1 nohead dt 3 lc rgb \"gray50\"\n";
-    s += "plot " + q(dir / "gr.csv") + " every ::1 using 2:3 with steps lw 2 lc rgb \"#1f77b4\" title \"g(r)\", "
+    s += "plot " + q("gr.csv") + " every ::1 using 2:3 with steps lw 2 lc rgb \"#1f77b4\" title \"g(r)\", "
          "1 with lines dt 2 lc rgb \"gray40\" title \"g = 1\"\n";
     if (run_gnuplot(dir / "gr.png", s)) made.push_back("gr.png");
   }
@@ -166,7 +166,7 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
       const std::string name = normal ? "normal" : "tangential";
       if (!first) plot += ", ";
       first = false;
-      plot += q(dir / ("pf_" + name + "_log.csv")) + " every ::1 using 3:($5 > 0 ? $5 : 1/0) with points pt " +
+      plot += q(("pf_" + name + "_log.csv")) + " every ::1 using 3:($5 > 0 ? $5 : 1/0) with points pt " +
               (normal ? "7" : "5") + " ps 0.8 lc rgb \"" + colour + "\" title \"" + name + "\"";
       const auto& t = d->fits;
       if (t.small.ok)
@@ -183,7 +183,7 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
                                   num(std::round(a.forces.attractive_fraction * 1e3) / 1e3),
                               "f_n / <|f_n|>", "P(f_n)");
     s += "set style fill solid 0.45 border -1\nset logscale y\n";
-    s += "plot " + q(dir / "pf_signed_lin.csv") + " every ::1 using 3:($5 > 0 ? $5 : 1/0):($2-$1) with boxes lc rgb \"#9467bd\" title \"signed normal force\"\n";
+    s += "plot " + q("pf_signed_lin.csv") + " every ::1 using 3:($5 > 0 ? $5 : 1/0):($2-$1) with boxes lc rgb \"#9467bd\" title \"signed normal force\"\n";
     if (run_gnuplot(dir / "pf_signed.png", s)) made.push_back("pf_signed.png");
   }
   return made;
@@ -195,7 +195,7 @@ bool profile_plot(const an::PackingAnalysis& a, const fs::path& dir) {
   const an::ProfileAnalysis& p = a.profile;
   const double d = a.diameter;
   const std::string bins = num(std::round(p.profile.bin_width / d * 1e3) / 1e3);
-  std::string s = "if (!exists(\"outfile\")) outfile = \"profile.png\"\n" +
+  std::string s =
                   gp_header(a.label + ": phi(z) and Z(z), bins of " + bins + " d", "z / d", "volume fraction phi(z)");
   s += "set terminal pngcairo size 1000,700 font \",12\"\nset key below maxcols 3\n"
        "set y2label \"coordination Z(z)\"\nset ytics nomirror\nset y2tics\nset yrange [0:*]\nset y2range [0:*]\nset xrange [0:" + num(p.profile.height / d) + "]\n";
@@ -228,7 +228,7 @@ bool profile_plot(const an::PackingAnalysis& a, const fs::path& dir) {
             num(x.phi) + ")";
   }
   s += plot + "\n";
-  return run_gnuplot_in_folder(dir / "profile.png", s);
+  return run_gnuplot(dir / "profile.png", s);
 }
 
 std::vector<std::string> ensemble_plots(const an::PhiFit& phi, const an::ZFit& z, const an::EnsembleOptions& eo,
@@ -237,7 +237,7 @@ std::vector<std::string> ensemble_plots(const an::PhiFit& phi, const an::ZFit& z
   {
     std::string s = gp_header("Volume fraction vs adhesion parameter", "Ad", "volume fraction phi");
     s += "set logscale x\nset format x \"10^{%L}\"\nset key bottom left\nset yrange [0:0.7]\n";
-    s += "plot " + q(dir / "ensemble.csv") + " every ::1 using 2:3 with points pt 7 lc rgb \"#1f77b4\" title \"runs\"";
+    s += "plot " + q("ensemble.csv") + " every ::1 using 2:3 with points pt 7 lc rgb \"#1f77b4\" title \"runs\"";
     if (phi.ok)
       s += ", (x >= " + num(eo.phi_range.lo) + " && x <= " + num(std::min(eo.phi_range.hi, 1e300)) + ") ? " +
            num(phi.phi_rcp) + " - " + num(phi.alpha) + "*x**" + num(phi.lambda) +
@@ -249,7 +249,7 @@ std::vector<std::string> ensemble_plots(const an::PhiFit& phi, const an::ZFit& z
   {
     std::string s = gp_header("Coordination number vs adhesion parameter", "Ad", "coordination number Z");
     s += "set logscale x\nset format x \"10^{%L}\"\nset key bottom left\n";
-    s += "plot " + q(dir / "ensemble.csv") + " every ::1 using 2:4 with points pt 7 lc rgb \"#1f77b4\" title \"runs\"";
+    s += "plot " + q("ensemble.csv") + " every ::1 using 2:4 with points pt 7 lc rgb \"#1f77b4\" title \"runs\"";
     if (z.ok)
       s += ", (x >= " + num(std::max(eo.z_range.lo, 1e-300)) + ") ? " + num(z.a) + " - " + num(z.b) +
            "*log10(x) : 1/0 with lines lw 2 lc rgb \"#d62728\" title sprintf(\"fit: a = %.3f, b = %.3f\", " + num(z.a) +

@@ -160,8 +160,7 @@ void run_sensitivity(const CalibrateOptions& o) {
   std::string words;  // gnuplot titles, one word per label ("all" for rows without one)
   for (const auto& l : labels) words += (words.empty() ? "" : " ") + (l.empty() ? std::string("all") : l);
   std::ostringstream gp;
-  const std::string fE = fs::absolute(dir / "sensitivity_E.dat").string(),
-                    fe = fs::absolute(dir / "sensitivity_e.dat").string();
+  const std::string fE = "sensitivity_E.dat", fe = "sensitivity_e.dat";  // beside the script
   gp << "set terminal pngcairo size 1200,900 font ',11'\nset output outfile\n"
      << "labels = '" << words << "'\nn = words(labels)\nset multiplot layout 2,2\nset grid\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n"
      << "set key outside right\nset logscale x\nset xlabel 'E [Pa] (e = " << o.reference_e << ")'\n"

@@ -101,7 +101,7 @@ const char* colour(std::size_t i) {
 int column(std::size_t radius_index, int offset) { return 2 + 7 * static_cast<int>(radius_index) + offset; }
 enum Col { c_force_n = 0, c_sliding, c_rolling, c_pressure, c_hertz, c_region, c_region_pressure };
 
-std::string plot_script(const eq::Diagram& d, const fs::path& csv, const fs::path& svg_tmp, bool schematic,
+std::string plot_script(const eq::Diagram& d, const fs::path& csv, bool schematic,
                         const std::string& title) {
   std::size_t shade = 0;  // the largest radius is shaded
   for (std::size_t i = 0; i < d.lines.size(); ++i)
@@ -119,7 +119,7 @@ std::string plot_script(const eq::Diagram& d, const fs::path& csv, const fs::pat
     << "set grid xtics ytics mxtics lc rgb \"#dddddd\"\n"
     << "set key inside right top box opaque font \",10.5\" spacing 1.1 width -2 samplen 3\n";
   std::vector<std::string> items;
-  const std::string f = "'" + csv.string() + "'";
+  const std::string f = "'" + csv.filename().string() + "'";  // beside the script, which runs in its folder
   auto add = [&](const std::string& what) { items.push_back(what); };
   const int region = schematic ? c_region_pressure : c_region;
   add(f + " every ::1 using 1:" + std::to_string(column(shade, region)) +
@@ -149,24 +149,16 @@ std::string plot_script(const eq::Diagram& d, const fs::path& csv, const fs::pat
   for (std::size_t k = 0; k < items.size(); ++k) s << (k ? ", \\\n     " : "") << items[k];
   s << "\n";
   s << "set terminal svg size 1000,720 enhanced font \"Sans,12\" background rgb \"white\"\n"
-    << "set output '" << svg_tmp.string() << "'\n"
+    << "set output svgfile\n"
     << "replot\nunset output\n";
   return s.str();
 }
 
-// PNG through run_gnuplot (atomic); the same script then writes the SVG to a temporary that is renamed here.
+// The PNG and (the same script's second output, `svgfile`) the SVG, both through run_gnuplot (atomic).
 bool figure(const fs::path& dir, const std::string& stem, const eq::Diagram& d, const fs::path& csv, bool schematic,
             const std::string& title) {
   const fs::path png = dir / (stem + ".png"), svg = dir / (stem + ".svg");
-  const fs::path svg_tmp = io::temporary_for(svg);
-  const bool ok = run_gnuplot(png, plot_script(d, csv, svg_tmp, schematic, title));
-  std::error_code ec;
-  if (ok && fs::exists(svg_tmp)) {
-    io::commit_temporary(svg_tmp, svg);
-  } else {
-    fs::remove(svg_tmp, ec);
-  }
-  return ok;
+  return run_gnuplot(png, plot_script(d, csv, schematic, title), {{"svgfile", svg}});
 }
 
 void run_diagram(const DiagramCli& c) {

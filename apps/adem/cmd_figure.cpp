@@ -154,7 +154,8 @@ json rows_of(const std::pair<workflow::SweepPlan, fs::path>& pr) {
   return out;
 }
 
-std::string abs(const fs::path& p) { return fs::absolute(p).string(); }
+// A data file as the figure's script names it: relative to the script's folder (the figure's), where it runs.
+std::string local(const fs::path& p) { return p.filename().string(); }
 
 const char* png_head = "set terminal pngcairo size 1000,760 font \",11\"\nset output outfile\nset datafile separator \",\"\n";
 
@@ -232,7 +233,7 @@ void fig_structure(Context& cx, const fs::path& dir) {
     io::write_text_atomically(ncsv, net.str());
     gp << "set title '(" << label << ") U0 = " << r.value("deposition.velocity", std::string("?")) << " m/s, "
        << "phi = " << fmt("%.3f", phi_of(r)) << ", Z = " << fmt("%.2f", z_of(r)) << "'\n"
-       << "splot '" << abs(pcsv) << "' every ::1 using 1:2:3:5 with points pt 7 ps 0.5 lc palette, '" << abs(ncsv)
+       << "splot '" << local(pcsv) << "' every ::1 using 1:2:3:5 with points pt 7 ps 0.5 lc palette, '" << local(ncsv)
        << "' every ::1 using 1:2:3:4:5:6:7 with vectors nohead lw 0.6 lc palette\n";
   }
   gp << "unset multiplot\n";
@@ -284,7 +285,7 @@ void fig_phi_u_omega(Context& cx, const fs::path& dir) {
     gp << "set title 'r_p = " << rp << " um'\nplot ";
     bool first = true;
     for (double w : {30.0, 20.0, 10.0, 5.0, 1.0, 0.1}) {
-      gp << (first ? "" : ", ") << "'" << abs(f) << "' every ::1 using ($1 == " << rp << " && abs($3 - " << w
+      gp << (first ? "" : ", ") << "'" << local(f) << "' every ::1 using ($1 == " << rp << " && abs($3 - " << w
          << ") < 1e-9 ? $2 : NaN):6 smooth unique with linespoints title 'w = " << w << " mJ/m2'";
       first = false;
     }
@@ -315,7 +316,7 @@ void fig_phi_ad(Context& cx, const fs::path& dir) {
   io::write_text_atomically(dir / "phi_ad_fit.json", j.dump(2) + "\n");
   std::ostringstream gp;
   gp << "set logscale x\nset xlabel 'Ad'\nset ylabel 'phi'\nset yrange [0:0.7]\nset key right top\n"
-     << "plot '" << abs(dir / "phi_ad.csv") << "' every ::1 using 2:3 with points pt 6 title 'adem', (x <= 20 ? "
+     << "plot '" << local(dir / "phi_ad.csv") << "' every ::1 using 2:3 with points pt 6 title 'adem', (x <= 20 ? "
      << paper::phi_rcp << " - " << paper::alpha << " * x**" << paper::lambda
      << " : NaN) title 'paper fit 0.64 - 0.134 Ad^0.513 (Ad <= 20)' lw 2 dt 2 lc 'red'";
   if (fit.ok)
@@ -344,7 +345,7 @@ void fig_z_ad(Context& cx, const fs::path& dir) {
   std::ostringstream gp;
   gp << "set logscale x\nset xlabel 'Ad'\nset ylabel 'Z'\nset yrange [0:7]\nset arrow from 1, graph 0 to 1, graph 1 "
         "nohead dt 2\nset key right top\n"
-     << "plot '" << abs(dir / "z_ad.csv") << "' every ::1 using 2:4 with points pt 6 title 'adem', (x > 1 ? "
+     << "plot '" << local(dir / "z_ad.csv") << "' every ::1 using 2:4 with points pt 6 title 'adem', (x > 1 ? "
      << paper::z_a << " - " << paper::z_b << " * log10(x) : NaN) title 'paper 3.915 - 1.113 log10 Ad' lw 2 dt 2 lc 'red'";
   if (fit.ok)
     gp << ", (x > 1 ? " << fit.a << " - " << fit.b << " * log10(x) : NaN) title 'adem fit " << fmt("%.3f", fit.a)
@@ -412,9 +413,9 @@ void fig_table3(Context& cx, const fs::path& dir) {
   std::printf("%s", md.str().c_str());
   std::ostringstream gp;
   gp << "set multiplot layout 1,2\nset logscale x\nset xlabel 'Ad'\nset key left bottom\nset ylabel 'phi'\n"
-     << "plot '" << abs(dir / "table3.csv") << "' every ::1 using 2:4:5 with yerrorbars pt 7 title 'adem', '' every ::1 "
+     << "plot '" << local(dir / "table3.csv") << "' every ::1 using 2:4:5 with yerrorbars pt 7 title 'adem', '' every ::1 "
      << "using 2:6 with points pt 6 ps 2 title 'paper'\nset ylabel 'Z'\nset key left bottom\n"
-     << "plot '" << abs(dir / "table3.csv") << "' every ::1 using 2:7:8 with yerrorbars pt 7 title 'adem', '' every ::1 "
+     << "plot '" << local(dir / "table3.csv") << "' every ::1 using 2:7:8 with yerrorbars pt 7 title 'adem', '' every ::1 "
      << "using 2:9 with points pt 6 ps 2 title 'paper'\nunset multiplot\n";
   plot(cx, dir / "table3.png", gp.str());
 }
@@ -443,7 +444,7 @@ void fig_z_distribution(Context& cx, const fs::path& dir) {
     for (std::size_t z = 0; z < prob.size(); ++z)
       csv << label << ',' << z << ',' << prob[z] << ',' << fit.mean << ',' << fit.variance << ',' << fit.amplitude
           << '\n';
-    gp << (k ? ", " : "") << "'" << abs(dir / "z_distribution.csv") << "' every ::1 using ((strcol(1) eq '" << label
+    gp << (k ? ", " : "") << "'" << local(dir / "z_distribution.csv") << "' every ::1 using ((strcol(1) eq '" << label
        << "') ? $2 : NaN):3 with points pt 7 lc " << k + 1 << " title '" << label << "'";
     if (fit.ok)
       gp << ", " << fit.amplitude << " / sqrt(2 * pi * " << fit.variance << ") * exp(-(x - " << fit.mean
@@ -469,7 +470,7 @@ void fig_gr(Context& cx, const fs::path& dir) {
   gp << "set xlabel 'r / d'\nset ylabel 'g(r) (shifted by 2 per case)'\nset xrange [0:5]\nset key right top\nplot ";
   int k = 0;
   for (const auto& label : cs.labels) {
-    gp << (k ? ", " : "") << "'" << abs(dir / "gr.csv") << "' every ::1 using ((strcol(1) eq '" << label
+    gp << (k ? ", " : "") << "'" << local(dir / "gr.csv") << "' every ::1 using ((strcol(1) eq '" << label
        << "') ? $2 : NaN):($3 + " << 2 * k << ") with lines lw 1.5 title '" << label << "'";
     ++k;
   }
@@ -520,7 +521,7 @@ void fig_profiles(Context& cx, const fs::path& dir) {
       gp << "set arrow from 0," << z << " to 0.8," << z << " nohead lc 'dark-green' lw 1.5\n";
     for (double z : {top_slab[label].first, top_slab[label].second})
       gp << "set arrow from 0," << z << " to 0.8," << z << " nohead lc 'gray50' dt 2\n";
-    gp << "set title '" << label << ": Ad = " << fmt_g(cs.ad.at(label)) << "'\nplot '" << abs(dir / "profiles.csv")
+    gp << "set title '" << label << ": Ad = " << fmt_g(cs.ad.at(label)) << "'\nplot '" << local(dir / "profiles.csv")
        << "' every ::1 using ((strcol(1) eq '" << label << "') ? $4 : NaN):3 with lines lw 1.5 title 'phi(z)'\n";
   }
   gp << "unset multiplot\n";
@@ -562,7 +563,7 @@ void fig_signed_forces(Context& cx, const fs::path& dir) {
         }
       const fs::path f = dir / (std::string("signed_network_") + label + ".csv");
       io::write_text_atomically(f, n.str());
-      gp << "set title '(" << label << ") Ad = " << fmt("%.3g", cs.ad.at(label)) << "'\nsplot '" << abs(f)
+      gp << "set title '(" << label << ") Ad = " << fmt("%.3g", cs.ad.at(label)) << "'\nsplot '" << local(f)
          << "' every ::1 using 1:2:3:4:5:6:7 with vectors nohead lw 1 lc palette\n";
       break;
     }
@@ -575,7 +576,7 @@ void fig_signed_forces(Context& cx, const fs::path& dir) {
   int k = 0;
   for (const char* label : {"a", "c", "e", "g"}) {
     if (!cs.runs.count(label)) continue;
-    gh << (k++ ? ", " : "") << "'" << abs(dir / "signed_forces.csv") << "' every ::1 using ((strcol(1) eq '" << label
+    gh << (k++ ? ", " : "") << "'" << local(dir / "signed_forces.csv") << "' every ::1 using ((strcol(1) eq '" << label
        << "') ? ($2 + $3) / 2 : NaN):($4 > 0 ? $4 : NaN) with linespoints title '" << label << "'";
   }
   gh << "\n";
@@ -618,7 +619,7 @@ void fig_unsigned_forces(Context& cx, const fs::path& dir) {
     gp << "set title '" << kind << "'\nplot ";
     int k = 0;
     for (const auto& label : cs.labels)
-      gp << (k++ ? ", " : "") << "'" << abs(dir / "unsigned_forces.csv") << "' every ::1 using ((strcol(1) eq '"
+      gp << (k++ ? ", " : "") << "'" << local(dir / "unsigned_forces.csv") << "' every ::1 using ((strcol(1) eq '"
          << label << "' && strcol(2) eq '" << kind << "') ? $3 : NaN):($4 > 0 ? $4 : NaN) with linespoints title '"
          << label << "'";
     gp << "\n";
@@ -657,7 +658,7 @@ void fig_table1(Context& cx, const fs::path& dir) {
   std::ostringstream gp;
   gp << "set style data histograms\nset style histogram errorbars gap 2 lw 1\nset style fill solid 0.5\n"
         "set ylabel 'phi'\nset yrange [0:0.5]\nset key left top\nplot '"
-     << abs(dir / "table1.csv") << "' every ::1 using 3:4:xtic(1) title 'adem', '' every ::1 using 5:(0) title 'paper'\n";
+     << local(dir / "table1.csv") << "' every ::1 using 3:4:xtic(1) title 'adem', '' every ::1 using 5:(0) title 'paper'\n";
   plot(cx, dir / "table1.png", gp.str());
 }
 

@@ -6,36 +6,35 @@
 
 namespace adem::cli {
 
-namespace {
-
-bool run(const std::filesystem::path& png, const std::string& script, bool in_folder) {
-  std::filesystem::path gp = png;
-  gp.replace_extension(".gp");
-  io::write_text_atomically(gp, script);
-  if (!gnuplot_available()) return false;
-  const std::filesystem::path tmp = std::filesystem::absolute(io::temporary_for(png));
-  // The script writes to the temporary name given on the command line; renamed into place on success.
-  const std::string folder = in_folder ? "cd '" + std::filesystem::absolute(gp).parent_path().string() + "' && " : "";
-  const std::string script_path = in_folder ? gp.filename().string() : gp.string();
-  const std::string cmd =
-      folder + "gnuplot -e \"outfile='" + tmp.string() + "'\" '" + script_path + "' >/dev/null 2>&1";
-  if (std::system(cmd.c_str()) != 0 || !std::filesystem::exists(tmp)) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    return false;
-  }
-  io::commit_temporary(tmp, png);
-  return true;
-}
-
-}  // namespace
-
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
-bool run_gnuplot(const std::filesystem::path& png, const std::string& script) { return run(png, script, false); }
-
-bool run_gnuplot_in_folder(const std::filesystem::path& png, const std::string& script) {
-  return run(png, script, true);
+bool run_gnuplot(const std::filesystem::path& png, const std::string& script,
+                 const std::map<std::string, std::filesystem::path>& outputs) {
+  namespace fs = std::filesystem;
+  fs::path gp = png;
+  gp.replace_extension(".gp");
+  // Standalone defaults: a re-run with plain `gnuplot NAME.gp` in the folder writes the figures under their names.
+  std::string head = "if (!exists(\"outfile\")) outfile = '" + png.filename().string() + "'\n";
+  for (const auto& [var, file] : outputs)
+    head += "if (!exists(\"" + var + "\")) " + var + " = '" + file.filename().string() + "'\n";
+  io::write_text_atomically(gp, head + script);
+  if (!gnuplot_available()) return false;
+  // This run writes every output to a temporary name (given on the command line), renamed into place on success.
+  std::map<fs::path, fs::path> temporaries = {{png, fs::absolute(io::temporary_for(png))}};
+  std::string vars = "outfile='" + temporaries[png].string() + "'";
+  for (const auto& [var, file] : outputs) {
+    temporaries[file] = fs::absolute(io::temporary_for(file));
+    vars += "; " + var + "='" + temporaries[file].string() + "'";
+  }
+  const std::string cmd = "cd '" + fs::absolute(gp).parent_path().string() + "' && gnuplot -e \"" + vars + "\" '" +
+                          gp.filename().string() + "' >/dev/null 2>&1";
+  const bool ok = std::system(cmd.c_str()) == 0 && fs::exists(temporaries[png]);
+  for (const auto& [file, tmp] : temporaries) {
+    std::error_code ec;
+    if (ok && fs::exists(tmp)) io::commit_temporary(tmp, file);
+    else fs::remove(tmp, ec);
+  }
+  return ok;
 }
 
 }  // namespace adem::cli

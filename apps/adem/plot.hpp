@@ -1,16 +1,19 @@
 #pragma once
-// Figures through gnuplot (a Debian package): a script is written next to the figure and run. When gnuplot
-// is missing the script stays, and the caller is told, so the figure can be made later.
+// Figures through gnuplot (a Debian package): a script is written next to the figure and run in that folder. The
+// script names its data files relative to its folder and defaults `outfile` to the PNG's name, so `gnuplot NAME.gp`
+// run there re-makes the figure (for restyling). When gnuplot is missing the script stays, and the caller is told.
 #include <filesystem>
+#include <map>
 #include <string>
 
 namespace adem::cli {
 
 bool gnuplot_available();
-// Writes `script` to <png without extension>.gp and runs gnuplot on it; returns true if the PNG was made.
-bool run_gnuplot(const std::filesystem::path& png, const std::string& script);
-// The same with gnuplot started in the PNG's folder, so the script can name its data files relative to it and
-// `gnuplot NAME.gp` run in that folder re-makes the figure (when the script defaults `outfile` to NAME.png).
-bool run_gnuplot_in_folder(const std::filesystem::path& png, const std::string& script);
+// Writes `script` to <png without extension>.gp and runs gnuplot on it in the PNG's folder; returns true if the
+// PNG was made. The PNG is written to a temporary name given as `outfile` and renamed into place. `outputs` are
+// other files the script writes (variable -> its file, e.g. svgfile -> NAME.svg): each defaults to its name in the
+// script and is written through a temporary name in the same way.
+bool run_gnuplot(const std::filesystem::path& png, const std::string& script,
+                 const std::map<std::string, std::filesystem::path>& outputs = {});
 
 }  // namespace adem::cli

@@ -76,9 +76,12 @@ if [ -s "$work/a/profile.csv" ] && head -1 "$work/a/profile.csv" | grep -q '^z_m
   bad "profile and readings outputs"; fi
 if command -v gnuplot >/dev/null 2>&1; then
   if [ -s "$work/a/pz.png" ] && [ -s "$work/a/gr.png" ] && [ -s "$work/a/profile.png" ]; then ok; else bad "PNG plots"; fi
-  # profile.gp names its data relative to its folder: re-runnable there as it stands.
-  if (cd "$work/a" && rm profile.png && gnuplot profile.gp 2>/dev/null) && [ -s "$work/a/profile.png" ]; then ok; else
-    bad "gnuplot profile.gp in its folder"; fi
+  # Every script names its data relative to its folder: re-runnable there as it stands.
+  for gp in "$work"/a/*.gp; do
+    png="${gp%.gp}.png"
+    if (cd "$work/a" && rm -f "$png" && gnuplot "$(basename "$gp")" 2>/dev/null) && [ -s "$png" ] &&
+       ! grep -q -E "['\"]/" "$gp"; then ok; else bad "gnuplot $(basename "$gp") in its folder"; fi
+  done
 fi
 # A simple cubic slab, 4 x 4 x 8 spheres of d = 1 um: a bulk plateau [3 d, 8 d] with phi = pi/6.
 awk 'BEGIN { print "# box: 4e-6, 4e-6"; print "x,y,z,radius";

@@ -63,6 +63,18 @@ if "$adem" figure table3 --min-ad -1 --plans "$plans" --out "$work/n" > /dev/nul
 else [ "$(wc -l < "$work/err")" = 1 ] && grep -q "min-ad" "$work/err" && [ ! -e "$work/n" ] && ok || ko "bad --min-ad: $(cat "$work/err")"; fi
 if "$adem" figure nonsense --plans "$plans" --out "$work/g" > /dev/null 2> "$work/err"; then ko "unknown figure accepted"
 else [ "$(wc -l < "$work/err")" = 1 ] && [ ! -e "$work/g" ] && ok || ko "bad name: $(cat "$work/err")"; fi
+# Every plot script re-runs as it is: no absolute path in it, and plain `gnuplot NAME.gp` in its own folder
+# re-makes its PNG there (docs/formats.md).
+abs_paths=$(grep -l -E "['\"]/" "$work"/f/*/*.gp 2> /dev/null)
+[ -z "$abs_paths" ] && ok || ko "absolute paths in $abs_paths"
+if command -v gnuplot > /dev/null; then
+  for gp in "$work"/f/*/*.gp; do
+    png="${gp%.gp}.png"
+    rm -f "$png"
+    (cd "$(dirname "$gp")" && gnuplot "$(basename "$gp")" > /dev/null 2>&1) && [ -s "$png" ] && ok \
+      || ko "gnuplot $(basename "$gp") in its folder did not re-make $(basename "$png")"
+  done
+fi
 # The figures say which reading and protocol made them.
 grep -q "phi and Z: the surface reading" "$work/log" && grep -q '"reading": "surface"' "$work/f/figures.json" && ok \
   || ko "the reading is not announced"
