@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
@@ -135,17 +137,39 @@ CaseRun run_cases(const SweepPlan& plan, const std::vector<const SweepCase*>& ca
                 jobs == 1 ? "" : "s");
   std::fflush(stdout);
   const fs::path exe = self_executable();
+  using clock = std::chrono::steady_clock;
   std::map<pid_t, const SweepCase*> running;
+  std::map<pid_t, clock::time_point> started;
   std::size_t next = 0;
   int done = 0;
+  // A line for every case that ends, and while none ends for a minute, one naming the running cases and how long
+  // they have run (a case of the random-close corner takes half an hour; a log should not fall silent).
+  constexpr double quiet_report_s = 60.0;
+  clock::time_point last_report = clock::now();
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
       const auto* c = todo[next++];
-      running[start_case(exe, *c, out)] = c;
+      const pid_t child = start_case(exe, *c, out);
+      running[child] = c;
+      started[child] = clock::now();
     }
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
+    pid_t pid = 0;
+    while ((pid = ::waitpid(-1, &status, WNOHANG)) == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      const auto now = clock::now();
+      if (std::chrono::duration<double>(now - last_report).count() < quiet_report_s) continue;
+      std::string list;
+      for (const auto& [p, c] : running)
+        list += (list.empty() ? " " : ", ") + std::string("case ") + case_folder(c->index) + " (" +
+                std::to_string(static_cast<long long>(std::chrono::duration<double>(now - started[p]).count() / 60.0)) +
+                " min)";
+      std::printf("%s  running:%s; %d of %zu done\n", prefix.c_str(), list.c_str(), done, todo.size());
+      std::fflush(stdout);
+      last_report = now;
+    }
     if (pid < 0) throw std::runtime_error("waitpid failed while running the sweep");
+    last_report = clock::now();
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     const auto* c = it->second;
