@@ -76,11 +76,12 @@ if [ -s "$work/a/profile.csv" ] && head -1 "$work/a/profile.csv" | grep -q '^z_m
   bad "profile and readings outputs"; fi
 if command -v gnuplot >/dev/null 2>&1; then
   if [ -s "$work/a/pz.png" ] && [ -s "$work/a/gr.png" ] && [ -s "$work/a/profile.png" ]; then ok; else bad "PNG plots"; fi
-  # Every script names its data relative to its folder: re-runnable there as it stands.
+  # Every script names its data relative to its folder (no absolute data path after a plot command; the titles
+  # carry the input file as the user named it): re-runnable there as it stands.
   for gp in "$work"/a/*.gp; do
     png="${gp%.gp}.png"
     if (cd "$work/a" && rm -f "$png" && gnuplot "$(basename "$gp")" 2>/dev/null) && [ -s "$png" ] &&
-       ! grep -q -E "['\"]/" "$gp"; then ok; else bad "gnuplot $(basename "$gp") in its folder"; fi
+       ! grep -q -E "(plot|, |for \[[^]]*\]) *['\"]/" "$gp"; then ok; else bad "gnuplot $(basename "$gp") in its folder"; fi
   done
 fi
 # A simple cubic slab, 4 x 4 x 8 spheres of d = 1 um: a bulk plateau [3 d, 8 d] with phi = pi/6.

@@ -65,7 +65,7 @@ if "$adem" figure nonsense --plans "$plans" --out "$work/g" > /dev/null 2> "$wor
 else [ "$(wc -l < "$work/err")" = 1 ] && [ ! -e "$work/g" ] && ok || ko "bad name: $(cat "$work/err")"; fi
 # Every plot script re-runs as it is: no absolute path in it, and plain `gnuplot NAME.gp` in its own folder
 # re-makes its PNG there (docs/formats.md).
-abs_paths=$(grep -l -E "['\"]/" "$work"/f/*/*.gp 2> /dev/null)
+abs_paths=$(grep -l -E "(plot|, |for \[[^]]*\]) *['\"]/|output *['\"]/" "$work"/f/*/*.gp 2> /dev/null)
 [ -z "$abs_paths" ] && ok || ko "absolute paths in $abs_paths"
 if command -v gnuplot > /dev/null; then
   for gp in "$work"/f/*/*.gp; do
