@@ -19,6 +19,23 @@ std::string num(double v) {
   return os.str();
 }
 
+namespace {
+
+// The bench scenes' box: tall and narrow (L = 10 r_p), so that a few dozen particles already give a packing several
+// diameters high, with a low release height (H = 4 r_p) so that the integrated flights of the full runs stay
+// affordable (the skips' physics does not depend on the height). r: the particle radius of the scene.
+std::vector<std::string> narrow_box(double r, int count) {
+  return {"deposition.count=" + std::to_string(count), "deposition.box_length=" + num(10.0 * r),
+          "deposition.release_height=" + num(4.0 * r)};
+}
+
+std::vector<std::string> joined(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+}  // namespace
+
 // Time-step fraction of the reference: half the default's. Its convergence is part of the table (the `full` row,
 // sleep and flight off at the default step, against it; docs/benchmarks.md also compares it with a quarter step).
 // Seeds: a skip run and the reference diverge chaotically, so the error of a setting is a difference of ensemble
@@ -32,12 +49,7 @@ Matrix settings_matrix(bool quick) {
   const double w0 = defaults.run.wake_force_fraction;
   const double s0 = defaults.run.skin;
   const double p0 = defaults.run.sleep_periods;
-  // A tall, narrow scene (L = 10 r_p) so that a few dozen particles already give a packing several diameters
-  // high, with a low release height so that the integrated flights of the full runs stay affordable (the
-  // skips' physics does not depend on the height).
-  const double r = defaults.particle.radius;
-  m.scene = {"deposition.count=" + std::to_string(quick ? 24 : 50), "deposition.box_length=" + num(10.0 * r),
-             "deposition.release_height=" + num(4.0 * r)};
+  m.scene = narrow_box(defaults.particle.radius, quick ? 24 : 50);
   m.reference = {"run.sleep=false", "run.analytic_flight=false",
                  "run.time_step_fraction=" + num(0.5 * f0)};
   m.seeds = quick ? 2 : 64;
@@ -134,9 +146,7 @@ Matrix rebound_matrix(bool quick) {
   const scene::SceneConfig defaults;
   const double f0 = defaults.run.time_step_fraction;
   const double r = 10.0 * defaults.particle.radius;  // 10 µm
-  m.scene = {"particle.radius=" + num(r), "deposition.velocity=1.118",
-             "deposition.count=" + std::to_string(quick ? 24 : 50), "deposition.box_length=" + num(10.0 * r),
-             "deposition.release_height=" + num(4.0 * r)};
+  m.scene = joined({"particle.radius=" + num(r), "deposition.velocity=1.118"}, narrow_box(r, quick ? 24 : 50));
   // The reference's quiet time is twice the default's (what sleep-time*2 measures on the sticking scene against
   // a reference without sleeping), so that the default's own sleep rule is part of its error here too.
   m.reference = {"run.time_step_fraction=" + num(0.5 * f0),
@@ -161,8 +171,7 @@ Matrix dense_matrix(bool quick) {
   Matrix m;
   const scene::SceneConfig defaults;
   const double r = 10.0 * defaults.particle.radius;  // 10 µm; U0 is the default 0.5 m/s
-  m.scene = {"particle.radius=" + num(r), "deposition.count=" + std::to_string(quick ? 24 : 100),
-             "deposition.box_length=" + num(10.0 * r), "deposition.release_height=" + num(4.0 * r)};
+  m.scene = joined({"particle.radius=" + num(r)}, narrow_box(r, quick ? 24 : 100));
   m.reference = settings_matrix(false).reference;
   m.seeds = quick ? 2 : 64;
   m.case_a = false;
@@ -182,9 +191,9 @@ Matrix corner_matrix(bool quick) {
   Matrix m;
   const scene::SceneConfig defaults;
   const double r = 50.0 * defaults.particle.radius;  // 50 µm
-  m.scene = {"particle.radius=" + num(r), "deposition.velocity=1", "material.work_of_adhesion=0.005",
-             "deposition.mode=stream", "deposition.count=" + std::to_string(quick ? 24 : 100),
-             "deposition.box_length=" + num(10.0 * r), "deposition.release_height=" + num(4.0 * r)};
+  m.scene = joined({"particle.radius=" + num(r), "deposition.velocity=1", "material.work_of_adhesion=0.005",
+                    "deposition.mode=stream"},
+                   narrow_box(r, quick ? 24 : 100));
   m.reference = settings_matrix(false).reference;
   m.seeds = quick ? 2 : 64;
   m.case_a = false;

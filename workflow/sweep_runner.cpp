@@ -156,7 +156,7 @@ CaseRun run_cases(const SweepPlan& plan, const std::vector<const SweepCase*>& ca
     int status = 0;
     pid_t pid = 0;
     while ((pid = ::waitpid(-1, &status, WNOHANG)) == 0) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));  // a case that ends is seen within 50 ms
       const auto now = clock::now();
       if (std::chrono::duration<double>(now - last_report).count() < quiet_report_s) continue;
       std::string list;

@@ -51,7 +51,7 @@ set key top left
 set xrange [-1.6:4.1]
 set yrange [-1.2:4]
 set arrow from -1,-5.0/9 to -1,0 nohead dt 2 lc rgb "gray40"
-plot ")GP" + std::string("contact_curve.csv") + R"GP(" every ::1 using (strcol(1) eq "jkr" && strcol(2) eq "approach" ? $3 : 1/0):4 \
+plot "contact_curve.csv" every ::1 using (strcol(1) eq "jkr" && strcol(2) eq "approach" ? $3 : 1/0):4 \
        with lines lw 2 lc rgb "#1f77b4" title "JKR approach (snap-in at delta = 0)", \
      "" every ::1 using (strcol(1) eq "jkr" && strcol(2) eq "retract" ? $3 : 1/0):4 with lines lw 2 dt 2 lc rgb "#d62728" \
        title "JKR retraction (break at -delta_C)", \
@@ -85,7 +85,7 @@ set logscale x
 set grid
 set key top left
 set yrange [-0.02:0.7]
-plot ")GP" + std::string("restitution.csv") + R"GP(" every ::1 using 1:2 with linespoints lw 2 title "JKR sphere-sphere", \
+plot "restitution.csv" every ::1 using 1:2 with linespoints lw 2 title "JKR sphere-sphere", \
      "" every ::1 using 1:3 with linespoints lw 2 title "JKR sphere-plane", \
      "" every ::1 using 1:4 with lines lw 2 dt 2 title "Hertz (non-adhesive)"
 )GP");

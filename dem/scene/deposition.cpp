@@ -423,8 +423,9 @@ void Deposition::save(const std::filesystem::path& file) const {
 
 void Deposition::load(const std::filesystem::path& file) {
   const std::string identity = scene_identity(cfg_);
-  io::Checkpoint c = io::read_checkpoint(
-      file, [&](const std::string& stored) { return scene_identity_difference(scene_identity_read_back(stored), identity); });
+  io::Checkpoint c = io::read_checkpoint(file, [&](const std::string& stored) {
+    return scene_identity_difference(scene_identity_read_back(stored), identity);
+  });
   core::ParticleStore& p = pop_.p;
   const std::size_t n = p.size();
   if (c.x.size() != n || c.v.size() != n || c.w.size() != n || c.f.size() != n || c.t.size() != n ||

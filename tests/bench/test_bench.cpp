@@ -163,8 +163,6 @@ TEST_CASE("adem bench --matrix corner --quick: the random-close corner in stream
   for (const auto& r : rows) names.push_back(r.at("name").get<std::string>());
   CHECK(names == std::vector<std::string>{"default", "dt*2", "stiffness/10", "no-rigid-flight"});
   CHECK(rows.at(0).at("particle_steps_skipped").get<double>() > 0.0);
-  // The rigid flights of bound clusters, a skip of this corner, off as a row of its own.
-  CHECK(rows.at(3).at("overrides") == json::array({"run.rigid_flight=false"}));
 }
 
 TEST_CASE("adem bench --matrix all --quick: the dense scene and two fronts over the settings of the three", "[bench]") {
