@@ -197,6 +197,7 @@ Matrix corner_matrix(bool quick) {
   m.reference = settings_matrix(false).reference;
   m.seeds = quick ? 2 : 64;
   m.case_a = false;
+  m.phi_reading = "surface";
   m.settings = shared_rows(quick);
   m.settings.push_back({"no-rigid-flight", "single analytic flights only (no rigid flights of bound clusters)",
                         {"run.rigid_flight=false"}, false});

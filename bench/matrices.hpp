@@ -27,6 +27,9 @@ struct Matrix {
   std::vector<Setting> settings;
   int seeds = 3;
   bool case_a = true;  // also run the paper's case a once (skip factor at N = 1000)
+  // The reading of the slab whose φ the errors are taken in (docs/analysis.md, "The four readings"): the one the
+  // figures use in the scene's regime — `top` where impacts stick (Ad ≥ 0.3), `surface` in the stream-release corner.
+  std::string phi_reading = "top";
 };
 
 // A key's value as text, with every digit (the overrides are applied as "key=value").

@@ -17,21 +17,23 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "bench/matrix_run.hpp"
-#include "bench/matrices.hpp"
-#include "bench/statistics.hpp"
-#include "analysis/scene_packing.hpp"
 #include "analysis/forces.hpp"
 #include "analysis/packing.hpp"
+#include "analysis/scene_packing.hpp"
+#include "bench/matrices.hpp"
+#include "bench/matrix_run.hpp"
+#include "bench/statistics.hpp"
 #include "dem/common/error.hpp"
-#include "dem/io/atomic_file.hpp"
 #include "dem/contact/scaling.hpp"
+#include "dem/io/atomic_file.hpp"
 #include "dem/scene/deposition.hpp"
 #include "dem/twobody/experiments.hpp"
 #include "workflow/run_summary.hpp"
@@ -43,7 +45,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-
 // The outcome of one run, with what the error needs.
 struct RunResult {
   std::int64_t seed = 0;
@@ -51,7 +52,8 @@ struct RunResult {
   double wall = 0.0, cpu = 0.0;
   double steps = 0.0;
   double integrated = 0.0, skipped_flight = 0.0, skipped_sleeping = 0.0, skip_factor = 0.0;
-  double phi = 0.0, z = 0.0, z_var = 0.0;
+  double phi = 0.0, z = 0.0, z_var = 0.0;  // phi in the matrix's reading of the slab
+  std::string phi_reading;
   double contact_evaluations = 0.0;
   std::vector<double> normal, tangential;  // force magnitudes normalised by this run's mean
 };
@@ -68,14 +70,19 @@ json to_json(const RunResult& r) {
           {"skip_factor", r.skip_factor},
           {"contact_evaluations", r.contact_evaluations},
           {"volume_fraction", r.phi},
+          {"phi_reading", r.phi_reading},
           {"coordination_number", r.z},
           {"coordination_variance", r.z_var},
           {"normal_force_samples", r.normal},
           {"tangential_force_samples", r.tangential}};
 }
 
-RunResult run_from_json(const json& j) {
+// A cached run in the given reading of the slab (a cache without one predates the readings: the top reading).
+RunResult run_from_json(const json& j, const std::string& phi_reading) {
+  if (j.value("phi_reading", std::string("top")) != phi_reading)
+    throw std::runtime_error("cached run in another reading of the slab");
   RunResult r;
+  r.phi_reading = phi_reading;
   r.seed = j.at("seed").get<std::int64_t>();
   r.converged = j.at("converged").get<bool>();
   r.wall = j.at("wall_time_s").get<double>();
@@ -102,7 +109,7 @@ double cpu_seconds() {
 }
 
 RunResult run_one(const scene::SceneConfig& base, const std::vector<std::string>& sets, std::int64_t seed,
-                  const io::Provenance& made_by) {
+                  const std::string& phi_reading, const io::Provenance& made_by) {
   scene::SceneConfig cfg = base;
   for (const auto& s : sets) scene::apply_override(cfg, s);
   cfg.run.seed = seed;
@@ -126,7 +133,9 @@ RunResult run_one(const scene::SceneConfig& base, const std::vector<std::string>
   r.skipped_sleeping = w["particle_steps_skipped_sleeping"].get<double>();
   r.skip_factor = w["skip_factor"].get<double>();
   r.contact_evaluations = w["contact_evaluations"].get<double>();
-  r.phi = s.value("volume_fraction", 0.0);
+  r.phi_reading = phi_reading;
+  const json& phi = s["volume_fraction_" + phi_reading];  // null where the reading does not exist: NaN, shown as such
+  r.phi = phi.is_number() ? phi.get<double>() : std::numeric_limits<double>::quiet_NaN();
   r.z = s.value("coordination_number", 0.0);
   r.z_var = s.value("coordination_variance", 0.0);
   const auto forces = analysis::analyse_forces(analysis::packing_of(dep));
@@ -182,8 +191,8 @@ json collision_error(const scene::SceneConfig& c) {
     s.time_step_fraction = fraction;
     return s;
   };
-  const twobody::PairSetup run = setup(contact::reduce_stiffness(c.material, c.run.stiffness_reduction),
-                                       c.run.time_step_fraction);
+  const twobody::PairSetup run =
+      setup(contact::reduce_stiffness(c.material, c.run.stiffness_reduction), c.run.time_step_fraction);
   const twobody::PairSetup converged = setup(c.material, 0.0025);
   json per_speed = json::array();
   double worst = 0.0, worst_relative = 0.0;
@@ -193,9 +202,8 @@ json collision_error(const scene::SceneConfig& c) {
     worst = std::max(worst, std::abs(e - e0));
     worst_relative = std::max(worst_relative, std::abs(e - e0) / e0);
   }
-  return {{"max_abs_delta_restitution", worst},
-          {"max_relative_delta_restitution", worst_relative},
-          {"speeds", per_speed}};
+  return {
+      {"max_abs_delta_restitution", worst}, {"max_relative_delta_restitution", worst_relative}, {"speeds", per_speed}};
 }
 
 template <class F>
@@ -264,10 +272,10 @@ struct Prepared {
 
 Prepared prepare(const Options& o, const std::string& name) {
   Prepared p{name,
-             name == "rebound" ? rebound_matrix(o.quick)
+             name == "rebound"  ? rebound_matrix(o.quick)
              : name == "dense"  ? dense_matrix(o.quick)
              : name == "corner" ? corner_matrix(o.quick)
-                               : settings_matrix(o.quick),
+                                : settings_matrix(o.quick),
              {}};
   Matrix& m = p.m;
   scene::SceneConfig& base = p.base;
@@ -324,7 +332,7 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
       try {
         in >> j;
         if (j.at("config") == identity_of(k)) {
-          ref[static_cast<std::size_t>(k - 1)] = run_from_json(j.at("run"));
+          ref[static_cast<std::size_t>(k - 1)] = run_from_json(j.at("run"), m.phi_reading);
           say("  reference seed " + std::to_string(k) + ": cached (" + cache.string() + ")");
           cached = true;
         }
@@ -335,10 +343,9 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
     if (!cached) missing.push_back(k);
   }
   const std::vector<RunResult> computed = run_parallel(missing, o.jobs, [&](int k) {
-    RunResult r = run_one(base, m.reference, k, made_by);
+    RunResult r = run_one(base, m.reference, k, m.phi_reading, made_by);
     io::write_text_atomically(cache_of(k), json{{"config", identity_of(k)}, {"run", to_json(r)}}.dump() + "\n");
-    say("  reference seed " + std::to_string(k) + ": " + fmt("%.1f", r.wall) + " s (cpu " + fmt("%.1f", r.cpu) +
-        " s)");
+    say("  reference seed " + std::to_string(k) + ": " + fmt("%.1f", r.wall) + " s (cpu " + fmt("%.1f", r.cpu) + " s)");
     return r;
   });
   for (std::size_t i = 0; i < missing.size(); ++i) ref[static_cast<std::size_t>(missing[i] - 1)] = computed[i];
@@ -361,9 +368,9 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
   const std::vector<RunResult> done = run_parallel(items, o.jobs, [&](int i) {
     const Setting& st = m.settings[static_cast<std::size_t>(i % n_settings)];
     const int k = i / n_settings + 1;
-    RunResult r = run_one(base, st.sets, k, made_by);
-    say("  " + st.name + " seed " + std::to_string(k) + ": " + fmt("%.2f", r.wall) + " s (cpu " +
-        fmt("%.2f", r.cpu) + " s)");
+    RunResult r = run_one(base, st.sets, k, m.phi_reading, made_by);
+    say("  " + st.name + " seed " + std::to_string(k) + ": " + fmt("%.2f", r.wall) + " s (cpu " + fmt("%.2f", r.cpu) +
+        " s)");
     return r;
   });
   for (int i = 0; i < m.seeds * n_settings; ++i)
@@ -411,9 +418,9 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
     for (const auto& st : row.setting->sets) scene::apply_override(c, st);
     scene::resolve(c);
     row.summary["collision_error"] = collision_error(c);
-    row.summary["error_score_with_collision"] = error_score_with_collision(
-        row.summary["error_score"].get<double>(),
-        row.summary["collision_error"]["max_relative_delta_restitution"].get<double>());
+    row.summary["error_score_with_collision"] =
+        error_score_with_collision(row.summary["error_score"].get<double>(),
+                                   row.summary["collision_error"]["max_relative_delta_restitution"].get<double>());
   }
   const json ref_summary = summarise(ref);
 
@@ -434,7 +441,7 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
   // cost per integrated particle-step measured in the bench's full runs.
   json case_a;
   if (m.case_a) {
-    const RunResult a = run_one(scene::SceneConfig{}, {}, 1, made_by);
+    const RunResult a = run_one(scene::SceneConfig{}, {}, 1, "top", made_by);
     say("  case a (N = 1000) seed 1: " + fmt("%.2f", a.wall) + " s");
     const auto full_row =
         std::find_if(rows.begin(), rows.end(), [](const Row& r) { return r.setting->name == "full"; });
@@ -469,14 +476,14 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
   out["scene_overrides"] = m.scene;
   for (const auto& s : o.sets) out["scene_overrides"].push_back(s);
   out["reference_overrides"] = m.reference;
+  out["phi_reading"] = m.phi_reading;
   out["error_definition"] =
       "delta = mean over seeds (setting) - mean over seeds (reference), standard error from the seed spread; "
       "mean_paired_abs_delta = mean over seeds of |setting - reference| for the same seed; force tails fitted to "
       "the samples pooled over seeds; error_score = max(|delta phi|/0.005, |delta Z|/0.05); "
       "error_score_with_collision = max(error_score, max relative |delta e| over 2-10 m/s / 0.02)";
-  out["goals"] = {{"volume_fraction", phi_goal},
-                  {"coordination_number", z_goal},
-                  {"relative_restitution", restitution_goal}};
+  out["goals"] = {
+      {"volume_fraction", phi_goal}, {"coordination_number", z_goal}, {"relative_restitution", restitution_goal}};
   out["reference"] = ref_summary;
   out["reference"]["normal_force_tails"] = ref_normal;
   out["not_applicable"] = {
@@ -514,11 +521,11 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
     md << "| " << name << " | " << fmt("%.3f", s["cpu_time_s"].get<double>()) << " | "
        << fmt("%.2f", s["wall_time_s"].get<double>()) << " | " << fmt("%.3g", s["steps"].get<double>()) << " | "
        << fmt("%.3g", s["particle_steps_integrated"].get<double>()) << " | "
-       << fmt("%.3g", s["particle_steps_skipped"].get<double>()) << " | "
-       << fmt("%.0f", s["skip_factor"].get<double>()) << " | " << fmt("%.4f", ph["mean"].get<double>()) << " | "
-       << fmt("%+.4f", ph["delta"].get<double>()) << " ± " << fmt("%.4f", ph["delta_standard_error"].get<double>())
-       << " [" << fmt("%.4f", ph["paired_standard_error"].get<double>()) << "] | "
-       << fmt("%.3f", zz["mean"].get<double>()) << " | " << fmt("%+.3f", zz["delta"].get<double>()) << " ± "
+       << fmt("%.3g", s["particle_steps_skipped"].get<double>()) << " | " << fmt("%.0f", s["skip_factor"].get<double>())
+       << " | " << fmt("%.4f", ph["mean"].get<double>()) << " | " << fmt("%+.4f", ph["delta"].get<double>()) << " ± "
+       << fmt("%.4f", ph["delta_standard_error"].get<double>()) << " ["
+       << fmt("%.4f", ph["paired_standard_error"].get<double>()) << "] | " << fmt("%.3f", zz["mean"].get<double>())
+       << " | " << fmt("%+.3f", zz["delta"].get<double>()) << " ± "
        << fmt("%.3f", zz["delta_standard_error"].get<double>()) << " ["
        << fmt("%.3f", zz["paired_standard_error"].get<double>()) << "] | "
        << fmt("%+.3f", s["coordination_variance"]["delta"].get<double>()) << " | " << tail("theta") << " | "
@@ -534,24 +541,24 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
   line("reference", out["reference"], true);
   for (const auto& s : out["settings"]) line(s["name"].get<std::string>(), s, false);
   std::ostringstream doc;
-  doc << "# adem bench (matrix " << p.name << ", " << (o.quick ? "quick" : "full") << ", " << m.seeds
-      << " seeds)\n\n";
+  doc << "# adem bench (matrix " << p.name << ", " << (o.quick ? "quick" : "full") << ", " << m.seeds << " seeds)\n\n";
   doc << "Scene overrides:";
   for (const auto& s : out["scene_overrides"]) doc << " `" << s.get<std::string>() << "`";
   doc << "; reference:";
   for (const auto& s : m.reference) doc << " `" << s << "`";
-  doc << ".\n\nError: " << out["error_definition"].get<std::string>() << ". P = on the Pareto front of (CPU time, "
+  doc << ".\n\nφ in the " << m.phi_reading
+      << " reading of the slab (docs/analysis.md, \"The four readings\").\n\nError: "
+      << out["error_definition"].get<std::string>() << ". P = on the Pareto front of (CPU time, "
       << "error score), on the packing errors alone and with the collision error; D = the defaults. Threads: not "
-      << "applicable (one core). Reduced stiffness: "
-      << out["not_applicable"]["reduced_stiffness"].get<std::string>() << ".\n\n";
+      << "applicable (one core). Reduced stiffness: " << out["not_applicable"]["reduced_stiffness"].get<std::string>()
+      << ".\n\n";
   doc << md.str();
   if (!case_a.is_null())
     doc << "\nPaper case a (N = 1000, seed 1, defaults): cpu " << fmt("%.2f", case_a["cpu_time_s"].get<double>())
         << " s (wall " << fmt("%.2f", case_a["wall_time_s"].get<double>()) << " s), "
         << fmt("%.3g", case_a["particle_steps_integrated"].get<double>()) << " particle-steps integrated, "
         << fmt("%.0f", case_a["skip_factor"].get<double>()) << "× fewer than a full run; a full run estimated at "
-        << fmt("%.3g", case_a["full_cpu_time_estimate_s"].get<double>())
-        << " s of CPU (at the cost per particle-step "
+        << fmt("%.3g", case_a["full_cpu_time_estimate_s"].get<double>()) << " s of CPU (at the cost per particle-step "
         << "of the full rows): time ratio " << fmt("%.0f", case_a["time_ratio_estimate"].get<double>()) << "×.\n";
   io::write_text_atomically(dir / "bench.json", out.dump(2) + "\n");
   io::write_text_atomically(dir / "bench.md", doc.str());
@@ -671,8 +678,9 @@ void run(const Options& o, const io::Provenance& made_by, const Report& report) 
   const std::vector<std::string> single = {"settings", "rebound", "dense", "corner"};
   const bool is_single = std::find(single.begin(), single.end(), o.matrix) != single.end();
   if (!is_single && o.matrix != "both" && o.matrix != "all")
-    throw InputError("matrix", "unknown matrix '" + o.matrix +
-                                   "' (allowed: settings, rebound, dense, corner, both, all; scaling is bench/scaling.sh)");
+    throw InputError("matrix",
+                     "unknown matrix '" + o.matrix +
+                         "' (allowed: settings, rebound, dense, corner, both, all; scaling is bench/scaling.sh)");
   if (o.seeds != -1 && (o.seeds < 1 || o.seeds > 2000))
     throw InputError("seeds", "must be in [1, 2000], got " + std::to_string(o.seeds));
   if (o.jobs < 1 || o.jobs > 64) throw InputError("jobs", "must be in [1, 64], got " + std::to_string(o.jobs));
@@ -682,9 +690,8 @@ void run(const Options& o, const io::Provenance& made_by, const Report& report) 
     return;
   }
   // `all` runs the dense scene first, then the two of `both`; each scene's table is written when it is done.
-  const std::vector<std::string> names =
-      o.matrix == "both" ? std::vector<std::string>{"settings", "rebound"}
-                         : std::vector<std::string>{"dense", "settings", "rebound"};
+  const std::vector<std::string> names = o.matrix == "both" ? std::vector<std::string>{"settings", "rebound"}
+                                                            : std::vector<std::string>{"dense", "settings", "rebound"};
   std::vector<Prepared> prepared;
   for (const auto& n : names) prepared.push_back(prepare(o, n));  // every matrix validated before any run
   const fs::path dir = o.out;

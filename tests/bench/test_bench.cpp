@@ -163,6 +163,17 @@ TEST_CASE("adem bench --matrix corner --quick: the random-close corner in stream
   for (const auto& r : rows) names.push_back(r.at("name").get<std::string>());
   CHECK(names == std::vector<std::string>{"default", "dt*2", "stiffness/10", "no-rigid-flight"});
   CHECK(rows.at(0).at("particle_steps_skipped").get<double>() > 0.0);
+  // φ is taken in the figures' reading here, the surface one: the cached reference of seed 1 holds what a deposit
+  // of the same scene reports as volume_fraction_surface (not its top reading, which differs in a packing this thin).
+  CHECK(b.at("phi_reading") == "surface");
+  std::string sets;
+  for (const auto& s : b.at("scene_overrides")) sets += " --set " + s.get<std::string>();
+  for (const auto& s : b.at("reference_overrides")) sets += " --set " + s.get<std::string>();
+  REQUIRE(run("deposit --out " + (dir / "deposit").string() + sets + " --set run.seed=1") == 0);
+  std::ifstream cached_in(dir / "reference" / "seed-1.json"), summary_in(dir / "deposit" / "summary.json");
+  const json cached = json::parse(cached_in).at("run"), summary = json::parse(summary_in);
+  CHECK(cached.at("volume_fraction").get<double>() == summary.at("volume_fraction_surface").get<double>());
+  CHECK(cached.at("volume_fraction").get<double>() != summary.at("volume_fraction_top").get<double>());
 }
 
 TEST_CASE("adem bench --matrix all --quick: the dense scene and two fronts over the settings of the three", "[bench]") {
