@@ -16,8 +16,8 @@ include(Dependencies)     # find_package of the Debian packages
 include(GitRevision)      # adem_stamp_revision: the git revision in every output (provenance)
 
 # One library per module: adem_dem (its layers: dem/CMakeLists.txt), adem_equilibrium, adem_analysis, adem_workflow,
-# adem_validation (in dependency order; README, "Architecture").
-foreach(module dem equilibrium analysis workflow validation)
+# adem_validation, adem_figures (in dependency order; README, "Architecture").
+foreach(module dem equilibrium analysis workflow validation figures)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

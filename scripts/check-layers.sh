@@ -18,8 +18,9 @@ layers=(
   "analysis:dem/common dem/contact dem/core dem/io dem/scene"
   "workflow:dem/common dem/contact dem/core dem/io dem/scene analysis"
   "validation:dem/common dem/contact dem/core dem/twobody dem/io dem/scene equilibrium analysis workflow"
+  "figures:dem/common dem/contact dem/core dem/io dem/scene analysis workflow"
   "bench:dem/common dem/contact dem/core dem/twobody dem/io dem/scene equilibrium analysis workflow validation"
-  "apps:dem/common dem/contact dem/core dem/twobody dem/io dem/scene equilibrium analysis workflow validation bench"
+  "apps:dem/common dem/contact dem/core dem/twobody dem/io dem/scene equilibrium analysis workflow validation figures bench"
 )
 declare -A below
 order=()
@@ -63,7 +64,7 @@ while IFS= read -r file; do
     esac
   done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$file")
   checked=$((checked + 1))
-done < <(find dem equilibrium analysis workflow validation bench apps -name '*.hpp' -o -name '*.cpp' 2>/dev/null | sort)
+done < <(find dem equilibrium analysis workflow validation figures bench apps -name '*.hpp' -o -name '*.cpp' 2>/dev/null | sort)
 
 if [ "$fail" -ne 0 ]; then echo "0 passed, 1 failed ($checked files)"; exit 1; fi
 echo "1 passed, 0 failed ($checked files, ${#order[@]} layers)"

@@ -17,7 +17,7 @@
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/input_file.hpp"
-#include "plot.hpp"
+#include "workflow/gnuplot.hpp"
 
 namespace adem::cli {
 
@@ -129,7 +129,7 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
            num(f.mean) + ", " + num(f.variance) + ")";
     }
     s += "\n";
-    if (run_gnuplot(dir / "pz.png", s)) made.push_back("pz.png");
+    if (workflow::run_gnuplot(dir / "pz.png", s)) made.push_back("pz.png");
   }
   // g(r)
   {
@@ -143,7 +143,7 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
       s += "set arrow from " + num(m) + ",graph 0 to " + num(m) + ",graph 1 nohead dt 3 lc rgb \"gray50\"\n";
     s += "plot " + q("gr.csv") + " every ::1 using 2:3 with steps lw 2 lc rgb \"#1f77b4\" title \"g(r)\", "
          "1 with lines dt 2 lc rgb \"gray40\" title \"g = 1\"\n";
-    if (run_gnuplot(dir / "gr.png", s)) made.push_back("gr.png");
+    if (workflow::run_gnuplot(dir / "gr.png", s)) made.push_back("gr.png");
   }
   if (!a.forces.available) return made;
   // Unsigned P(f), log-log with the tail fits.
@@ -175,7 +175,7 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
         fit_curve(t.large, name + ": exp(-" + num(std::round(t.large.rate * 1e3) / 1e3) + " f) (large f)", colour, "2");
     }
     s += plot + "\n";
-    if (run_gnuplot(dir / "pf.png", s)) made.push_back("pf.png");
+    if (workflow::run_gnuplot(dir / "pf.png", s)) made.push_back("pf.png");
   }
   // Signed normal force.
   {
@@ -184,7 +184,7 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
                               "f_n / <|f_n|>", "P(f_n)");
     s += "set style fill solid 0.45 border -1\nset logscale y\n";
     s += "plot " + q("pf_signed_lin.csv") + " every ::1 using 3:($5 > 0 ? $5 : 1/0):($2-$1) with boxes lc rgb \"#9467bd\" title \"signed normal force\"\n";
-    if (run_gnuplot(dir / "pf_signed.png", s)) made.push_back("pf_signed.png");
+    if (workflow::run_gnuplot(dir / "pf_signed.png", s)) made.push_back("pf_signed.png");
   }
   return made;
 }
@@ -228,7 +228,7 @@ bool profile_plot(const an::PackingAnalysis& a, const fs::path& dir) {
             num(x.phi) + ")";
   }
   s += plot + "\n";
-  return run_gnuplot(dir / "profile.png", s);
+  return workflow::run_gnuplot(dir / "profile.png", s);
 }
 
 std::vector<std::string> ensemble_plots(const an::PhiFit& phi, const an::ZFit& z, const an::EnsembleOptions& eo,
@@ -244,7 +244,7 @@ std::vector<std::string> ensemble_plots(const an::PhiFit& phi, const an::ZFit& z
            " : 1/0 with lines lw 2 lc rgb \"#d62728\" title sprintf(\"fit: alpha = %.3f, lambda = %.3f\", " +
            num(phi.alpha) + ", " + num(phi.lambda) + ")";
     s += ", 0.64 - 0.134*x**0.513 with lines dt 2 lc rgb \"gray40\" title \"paper: 0.134 Ad^{0.513}\"\n";
-    if (run_gnuplot(dir / "ensemble_phi.png", s)) made.push_back("ensemble_phi.png");
+    if (workflow::run_gnuplot(dir / "ensemble_phi.png", s)) made.push_back("ensemble_phi.png");
   }
   {
     std::string s = gp_header("Coordination number vs adhesion parameter", "Ad", "coordination number Z");
@@ -255,7 +255,7 @@ std::vector<std::string> ensemble_plots(const an::PhiFit& phi, const an::ZFit& z
            "*log10(x) : 1/0 with lines lw 2 lc rgb \"#d62728\" title sprintf(\"fit: a = %.3f, b = %.3f\", " + num(z.a) +
            ", " + num(z.b) + ")";
     s += ", (x >= 1) ? 3.915 - 1.113*log10(x) : 1/0 with lines dt 2 lc rgb \"gray40\" title \"paper: 3.915 - 1.113 log10 Ad\"\n";
-    if (run_gnuplot(dir / "ensemble_z.png", s)) made.push_back("ensemble_z.png");
+    if (workflow::run_gnuplot(dir / "ensemble_z.png", s)) made.push_back("ensemble_z.png");
   }
   return made;
 }
@@ -418,7 +418,7 @@ void run_analyze(const AnalyzeOptions& o) {
   }
   if (ensemble) std::cout << (packings.empty() ? "" : "\n") << an::ensemble_table(runs, phi_fit, z_fit);
   std::cout << "wrote " << (dir / "analysis.json").string()
-            << (o.no_plots ? " and the CSV tables" : gnuplot_available() ? ", CSV tables and PNG plots" : " and CSV tables (gnuplot missing: .gp scripts only)")
+            << (o.no_plots ? " and the CSV tables" : workflow::gnuplot_available() ? ", CSV tables and PNG plots" : " and CSV tables (gnuplot missing: .gp scripts only)")
             << "\n";
 }
 

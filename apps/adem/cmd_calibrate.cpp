@@ -23,7 +23,7 @@
 #include "dem/scene/deposition.hpp"
 #include "workflow/sweep.hpp"
 #include "workflow/run_summary.hpp"
-#include "plot.hpp"
+#include "workflow/gnuplot.hpp"
 
 namespace adem::cli {
 
@@ -173,7 +173,7 @@ void run_sensitivity(const CalibrateOptions& o) {
      << "set ylabel 'coordination number Z'\n"
      << "plot for [i=0:n-1] '" << fe << "' index i using 1:4:5 with yerrorlines title word(labels, i+1)\n"
      << "unset multiplot\n";
-  const bool png = run_gnuplot(dir / "sensitivity.png", gp.str());
+  const bool png = workflow::run_gnuplot(dir / "sensitivity.png", gp.str());
   std::cout << md.str();
   std::printf("wrote %s/{sensitivity.csv,sensitivity.md,sensitivity_E.dat,sensitivity_e.dat,%s}\n", o.out.c_str(),
               png ? "sensitivity.png" : "sensitivity.gp (gnuplot missing: no PNG)");

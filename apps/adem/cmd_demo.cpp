@@ -10,7 +10,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "dem/io/atomic_file.hpp"
-#include "plot.hpp"
+#include "workflow/gnuplot.hpp"
 
 namespace adem::cli {
 
@@ -40,7 +40,7 @@ void run_demo(const DemoOptions& o) {
           << ',' << p.contact_radius / pc.a0 << "\n";
   }
   io::write_text_atomically(dir / "contact_curve.csv", csv.str());
-  const bool curve_png = run_gnuplot(dir / "contact_curve.png", R"GP(set terminal pngcairo size 900,600 font ",12"
+  const bool curve_png = workflow::run_gnuplot(dir / "contact_curve.png", R"GP(set terminal pngcairo size 900,600 font ",12"
 set output outfile
 set datafile separator ","
 set title "JKR and Hertz normal force vs overlap (r_p = 1 um, w = 30 mJ/m^2)"
@@ -75,7 +75,7 @@ plot "contact_curve.csv" every ::1 using (strcol(1) eq "jkr" && strcol(2) eq "ap
     rcsv << v << ',' << a.restitution << ',' << b.restitution << ',' << c.restitution << "\n";
   }
   io::write_text_atomically(dir / "restitution.csv", rcsv.str());
-  const bool rest_png = run_gnuplot(dir / "restitution.png", R"GP(set terminal pngcairo size 900,600 font ",12"
+  const bool rest_png = workflow::run_gnuplot(dir / "restitution.png", R"GP(set terminal pngcairo size 900,600 font ",12"
 set output outfile
 set datafile separator ","
 set title "Restitution coefficient vs impact speed (r_p = 1 um, e = 0.5)"
@@ -110,7 +110,7 @@ plot "restitution.csv" every ::1 using 1:2 with linespoints lw 2 title "JKR sphe
   std::printf("  sphere-sphere impacts stick up to ~%.3g m/s (undamped JKR: %.4g m/s)\n", v_stick,
               twobody::undamped_sticking_speed(pc));
   std::printf("  wrote %s/{contact_curve.csv,restitution.csv,pulloff.json}%s\n", dir.c_str(),
-              curve_png && rest_png ? " and the PNG figures" : gnuplot_available() ? " (a figure failed: see the .gp scripts)" : " (gnuplot missing: .gp scripts only)");
+              curve_png && rest_png ? " and the PNG figures" : workflow::gnuplot_available() ? " (a figure failed: see the .gp scripts)" : " (gnuplot missing: .gp scripts only)");
 }
 
 }  // namespace

@@ -20,7 +20,7 @@
 #include "equilibrium/diagram.hpp"
 #include "equilibrium/dynamics.hpp"
 #include "equilibrium/solver.hpp"
-#include "plot.hpp"
+#include "workflow/gnuplot.hpp"
 
 namespace adem::cli {
 
@@ -158,7 +158,7 @@ std::string plot_script(const eq::Diagram& d, const fs::path& csv, bool schemati
 bool figure(const fs::path& dir, const std::string& stem, const eq::Diagram& d, const fs::path& csv, bool schematic,
             const std::string& title) {
   const fs::path png = dir / (stem + ".png"), svg = dir / (stem + ".svg");
-  return run_gnuplot(png, plot_script(d, csv, schematic, title), {{"svgfile", svg}});
+  return workflow::run_gnuplot(png, plot_script(d, csv, schematic, title), {{"svgfile", svg}});
 }
 
 void run_diagram(const DiagramCli& c) {

@@ -1,10 +1,10 @@
-#include "plot.hpp"
+#include "workflow/gnuplot.hpp"
 
 #include <cstdlib>
 
 #include "dem/io/atomic_file.hpp"
 
-namespace adem::cli {
+namespace adem::workflow {
 
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
@@ -31,10 +31,12 @@ bool run_gnuplot(const std::filesystem::path& png, const std::string& script,
   const bool ok = std::system(cmd.c_str()) == 0 && fs::exists(temporaries[png]);
   for (const auto& [file, tmp] : temporaries) {
     std::error_code ec;
-    if (ok && fs::exists(tmp)) io::commit_temporary(tmp, file);
-    else fs::remove(tmp, ec);
+    if (ok && fs::exists(tmp))
+      io::commit_temporary(tmp, file);
+    else
+      fs::remove(tmp, ec);
   }
   return ok;
 }
 
-}  // namespace adem::cli
+}  // namespace adem::workflow

@@ -6,7 +6,7 @@
 #include <map>
 #include <string>
 
-namespace adem::cli {
+namespace adem::workflow {
 
 bool gnuplot_available();
 // Writes `script` to <png without extension>.gp and runs gnuplot on it in the PNG's folder; returns true if the
@@ -16,4 +16,4 @@ bool gnuplot_available();
 bool run_gnuplot(const std::filesystem::path& png, const std::string& script,
                  const std::map<std::string, std::filesystem::path>& outputs = {});
 
-}  // namespace adem::cli
+}  // namespace adem::workflow

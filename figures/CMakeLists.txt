@@ -1,0 +1,5 @@
+# adem_figures: the paper's figures and tables made from sweeps of depositions (adem figure; docs/reproduction.md).
+add_library(adem_figures figures.cpp)
+target_include_directories(adem_figures PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(adem_figures PUBLIC adem_analysis adem_workflow nlohmann_json::nlohmann_json adem_options
+                      PRIVATE adem_warnings)
