@@ -129,7 +129,7 @@ void run_deposit(const DepositOptions& o) {
   std::error_code ec;
   fs::remove(ckpt, ec);
   if (!o.quiet) workflow::print_run_summary(summary, dir);
-  if (!converged && o.until > 0.0 && dep.time() > o.until && dep.time() <= cfg.run.max_time)
+  if (!converged && dep.stopped_by() == scene::Deposition::Stop::stop_time)
     std::fprintf(stderr, "adem: note: stopped at --until %g s before the packing came to rest\n", o.until);
   else if (!converged)
     throw IncompleteRun("run.max_time = " + check::format_value(cfg.run.max_time) + " s reached with " +

@@ -154,7 +154,8 @@ void Deposition::release_next() {
   std::uniform_real_distribution<double> u(0.0, box_.L);
   const double r = p.radius[i];
   const double skin = pass_.skin();
-  const double z = std::max(cfg_.deposition.release_height, pop_.packing_top(-1) + 2.0 * r);
+  const double z = std::max(cfg_.deposition.release_height,
+                            pop_.packed_top([&](std::uint32_t k) { return pass_.contacts_of(k); }) + 2.0 * r);
   auto clear_of_others = [&](const Vec3& x) {
     for (std::uint32_t k = 0; k < p.size(); ++k) {
       if (k == i || p.state[k] == State::pending) continue;
@@ -212,6 +213,7 @@ bool Deposition::run(const std::function<void(const Progress&)>& progress,
 
   rebuild_all();
   converged_ = false;
+  stopped_by_ = Stop::at_rest;
   while (true) {
     if (stream) {
       while (next_release_ < N && next_release_time_ <= time_ + 0.5 * dt_) {
@@ -229,21 +231,32 @@ bool Deposition::run(const std::function<void(const Progress&)>& progress,
       }
       release();
     }
-    if (time_ > cfg_.run.max_time || time_ > stop_time_) break;
+    if (time_ > cfg_.run.max_time || time_ > stop_time_) {
+      stopped_by_ = time_ > stop_time_ ? Stop::stop_time : Stop::max_time;
+      break;
+    }
 
     if (pop_.active.empty()) {
-      // Nothing to integrate: jump to the next event (the end of a flight, or the next release).
+      // Nothing to integrate: jump to the next event (the end of a flight, or the next release), or to the stop time
+      // (--until, run.max_time) if that comes first — the run then stops there, with the flights still in the air.
       double t_next = stream && next_release_ < N ? next_release_time_ : inf;
       t_next = std::min(t_next, flights_.next_due());
-      if (std::isfinite(t_next) && t_next > time_) {
-        stats_.time_jumps += static_cast<std::int64_t>((t_next - time_) / dt_);
-        stats_.time_jumped += t_next - time_;
-        stats_.sleeping_steps_skipped += static_cast<double>(landed()) * (t_next - time_) / dt_;
-        time_ = t_next;
-      }
       if (!std::isfinite(t_next) && flights_.none())
         throw NumericalError("internal: nothing active, in flight or due for release at t = " +
                              check::format_value(time_) + " s");
+      auto jump_to = [&](double t) {
+        stats_.time_jumps += static_cast<std::int64_t>((t - time_) / dt_);
+        stats_.time_jumped += t - time_;
+        stats_.sleeping_steps_skipped += static_cast<double>(landed()) * (t - time_) / dt_;
+        time_ = t;
+      };
+      const double t_stop = std::min(cfg_.run.max_time, stop_time_);
+      if (t_next > t_stop) {
+        if (t_stop > time_) jump_to(t_stop);
+        stopped_by_ = stop_time_ <= cfg_.run.max_time ? Stop::stop_time : Stop::max_time;
+        break;
+      }
+      if (t_next > time_) jump_to(t_next);
       flights_.land_due(pop_, pass_, ledger_, stats_, time_);
       if (pop_.active.empty()) continue;
     }

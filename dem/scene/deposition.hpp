@@ -54,9 +54,13 @@ class Deposition {
   // Returns true if the packing came to rest (converged).
   bool run(const std::function<void(const Progress&)>& progress = {},
            const std::function<void(const Deposition&)>& checkpoint = {});
-  // Makes run() stop once the simulated time passes t [s] as well (a partial run, not part of the scene: a run
-  // resumed from a checkpoint can be taken to a given moment and no further).
+  // Makes run() stop once the simulated time reaches t [s] as well (a partial run, not part of the scene: a run
+  // resumed from a checkpoint can be taken to a given moment and no further). A step ends just past t; a jump over
+  // a time with nothing to integrate ends at t, with the flights still in the air.
   void stop_at(double t) { stop_time_ = t; }
+  // Why run() returned: the packing came to rest, the stop time of stop_at, or run.max_time.
+  enum class Stop { at_rest, stop_time, max_time };
+  Stop stopped_by() const { return stopped_by_; }
 
   // State.
   const SceneConfig& config() const { return cfg_; }
@@ -122,6 +126,7 @@ class Deposition {
   double quiet_all_ = 0.0;  // full runs: how long the whole scene has been quiet
   std::vector<std::uint32_t> ripe_, untouched_;  // settle's lists of the step, kept to reuse their storage
   bool converged_ = false;
+  Stop stopped_by_ = Stop::at_rest;
   RunStats stats_;
 };
 

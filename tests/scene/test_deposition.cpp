@@ -146,6 +146,69 @@ TEST_CASE("stream mode deposits everything and comes to rest", "[deposition]") {
   CHECK(d.released() == 20);
 }
 
+// The release height z = max(H, z_top + 2 r_p) clears the packing, not a rebound in the air (docs/deposition.md,
+// "Release"). r_p = 50 um, U0 = 1 m/s, w = 5 mJ/m^2 (Ad = 0.04): the first particle falls from H = 4 r_p and
+// rebounds off the floor at ~0.48 m/s, ~10 ms up to ~1.2 cm; the second is released 5 ms after the first, while
+// the first is ~2 mm up. With the analytic flights off the rebound is integrated as an active particle touching
+// nothing: the second release must still be at H (an engine that counts it as the packing's top releases at ~2 mm),
+// and once the first particle rests on the floor the top is that of a particle touching something.
+TEST_CASE("a stream release clears the packing, not a rebound in the air", "[deposition][release]") {
+  for (const bool flights : {false, true}) {
+    SceneConfig c;
+    c.particle.radius = 5e-5;
+    c.deposition.velocity = 1.0;
+    c.material.work_of_adhesion = 0.005;
+    c.deposition.count = 2;
+    c.deposition.box_length = 10.0 * c.particle.radius;
+    c.deposition.release_height = 4.0 * c.particle.radius;
+    c.deposition.mode = "stream";
+    c.deposition.release_period = 5e-3;
+    c.run.analytic_flight = flights;
+    resolve(c);
+    Deposition d(c);
+    d.stop_at(c.deposition.release_period + 1e-6);  // just after the second release
+    CHECK_FALSE(d.run());
+    CHECK(d.stopped_by() == Deposition::Stop::stop_time);
+    REQUIRE(d.released() == 2);
+    const auto& p = d.particles();
+    if (!flights) {  // both integrated: the first is the rebound, the second is where it was released
+      CHECK(p.x[0].z() > 20.0 * c.particle.radius);
+      // On its free fall since its release (at the step nearest the release time: within a step's fall).
+      const double tau = d.time() - c.deposition.release_period;
+      CHECK(p.x[1].z() == Approx(c.deposition.release_height - c.deposition.velocity * tau -
+                                 0.5 * c.deposition.gravity * tau * tau)
+                              .margin(c.deposition.velocity * d.time_step()));
+    }
+  }
+}
+
+// A jump over a time with nothing to integrate stops at the stop time, not at the next event past it: the first
+// particle of a stream is still falling (in an analytic flight) at t = 50 us, 100 us before it lands.
+TEST_CASE("a run stopped during a jump ends at the stop time, with the flight in the air", "[deposition][release]") {
+  SceneConfig c;
+  c.particle.radius = 5e-5;
+  c.deposition.velocity = 1.0;
+  c.deposition.count = 2;
+  c.deposition.box_length = 10.0 * c.particle.radius;
+  c.deposition.release_height = 4.0 * c.particle.radius;
+  c.deposition.mode = "stream";
+  c.deposition.release_period = 5e-3;
+  resolve(c);
+  Deposition d(c);
+  d.stop_at(5e-5);
+  CHECK_FALSE(d.run());
+  CHECK(d.time() == 5e-5);
+  CHECK(d.stopped_by() == Deposition::Stop::stop_time);
+  CHECK(d.released() == 1);
+  CHECK(d.stats().steps == 0);  // nothing was integrated: the whole way was one jump
+  // run.max_time inside the same jump: stopped by it, at it.
+  c.run.max_time = 4e-5;
+  Deposition m(c);
+  CHECK_FALSE(m.run());
+  CHECK(m.time() == 4e-5);
+  CHECK(m.stopped_by() == Deposition::Stop::max_time);
+}
+
 TEST_CASE("a time step above the stability limit is refused", "[deposition]") {
   SceneConfig c = small_scene(5);
   c.run.time_step_fraction = 0.9;
