@@ -47,6 +47,14 @@ std::string fmt_g(double v) {
   return b;
 }
 
+// What every figure's φ and Z are (docs/reproduction.md, "The protocol" and "Which reading of the slab"): a figure's
+// caption line.
+std::string caption() {
+  return std::string("φ, Z: the ") + analysis::to_string(analysis::figure_reading) +
+         " reading of the slab 0.3h–0.8h; stream release below Ad = " + fmt_g(workflow::paper_stream_below_ad) +
+         ", sequential above";
+}
+
 // Ad = ω / (2 ρ_p U0² R), R = r_p / 2 (docs/physics.md), of a case's resolved scene.
 double case_ad(const workflow::SweepCase& c) {
   const auto& s = c.config;
@@ -146,6 +154,22 @@ json rows_of(const std::pair<workflow::SweepPlan, fs::path>& pr) {
   return out;
 }
 
+// The plan case of a merged row (by its plan index: with --min-ad the plan holds only a subset of its cases).
+const workflow::SweepCase& case_of(const std::pair<workflow::SweepPlan, fs::path>& pr, const json& row) {
+  const int index = row["index"].get<int>();
+  const auto it = std::find_if(pr.first.cases.begin(), pr.first.cases.end(),
+                               [&](const workflow::SweepCase& k) { return k.index == index; });
+  if (it == pr.first.cases.end()) throw std::runtime_error(pr.first.name + ": no case " + std::to_string(index));
+  return *it;
+}
+
+// A case by its parameters, as a legend or title names it: "r_p = 1 µm, U0 = 0.5 m/s, ω = 30 mJ/m², Ad = 48".
+std::string case_parameters(const workflow::SweepCase& c) {
+  const auto& k = c.config;
+  return "r_p = " + fmt_g(k.particle.radius * 1e6) + " µm, U0 = " + fmt_g(k.deposition.velocity) +
+         " m/s, ω = " + fmt_g(k.material.work_of_adhesion * 1e3) + " mJ/m², Ad = " + fmt_g(case_ad(c));
+}
+
 // A data file as the figure's script names it: relative to the script's folder (the figure's), where it runs.
 std::string local(const fs::path& p) { return p.filename().string(); }
 
@@ -203,7 +227,9 @@ void fig_structure(Context& cx, const fs::path& dir) {
   const auto& pr = cx.plan("structure");
   const json rows = rows_of(pr);
   std::ostringstream gp;
-  gp << "set multiplot layout 2,2\nset view 70,30\nset xyplane at 0\nunset key\nset cblabel 'Z'\n"
+  gp << "set multiplot layout 2,2 title 'Packings (first seed): particle centres and contact segments, coloured by "
+        "their coordination number Z' font ',12'\nset view 70,30\nset xyplane at 0\nunset key\nset cblabel 'Z'\n"
+        "set xlabel 'x [µm]'\nset ylabel 'y [µm]'\nset zlabel 'z [µm]' rotate parallel\n"
         "set palette defined (0 'grey', 1 'blue', 2 'cyan', 3 'green', 4 'orange', 6 'red')\nset cbrange [0:6]\n";
   std::set<std::string> seen;
   for (const auto& r : rows) {
@@ -226,8 +252,8 @@ void fig_structure(Context& cx, const fs::path& dir) {
     const fs::path pcsv = dir / ("structure_" + label + ".csv"), ncsv = dir / ("network_" + label + ".csv");
     io::write_text_atomically(pcsv, pts.str());
     io::write_text_atomically(ncsv, net.str());
-    gp << "set title '(" << label << ") U0 = " << r.value("deposition.velocity", std::string("?")) << " m/s, "
-       << "phi = " << fmt("%.3f", phi_of(r)) << ", Z = " << fmt("%.2f", z_of(r)) << "'\n"
+    gp << "set title \"(" << label << ") " << case_parameters(case_of(pr, r)) << "\\nφ = " << fmt("%.3f", phi_of(r))
+       << ", Z = " << fmt("%.2f", z_of(r)) << "\" font ',10'\n"
        << "splot '" << local(pcsv) << "' every ::1 using 1:2:3:5 with points pt 7 ps 0.5 lc palette, '" << local(ncsv)
        << "' every ::1 using 1:2:3:4:5:6:7 with vectors nohead lw 0.6 lc palette\n";
   }
@@ -246,14 +272,7 @@ void fig_phi_u_omega(Context& cx, const fs::path& dir) {
     const json* r;
   };
   std::vector<Row> sorted;
-  for (const auto& r : rows) {
-    // By the case's plan index, not its position: with --min-ad the plan holds only a subset of its cases.
-    const int index = r["index"].get<int>();
-    const auto it = std::find_if(pr.first.cases.begin(), pr.first.cases.end(),
-                                 [&](const workflow::SweepCase& k) { return k.index == index; });
-    if (it == pr.first.cases.end()) throw std::runtime_error("phi-u-omega: no case " + std::to_string(index));
-    sorted.push_back({&*it, &r});
-  }
+  for (const auto& r : rows) sorted.push_back({&case_of(pr, r), &r});
   const auto key = [](const Row& x) {
     const auto& k = x.c->config;
     return std::make_tuple(k.particle.radius, -k.material.work_of_adhesion, k.deposition.velocity, x.c->seed);
@@ -270,22 +289,30 @@ void fig_phi_u_omega(Context& cx, const fs::path& dir) {
   }
   const fs::path f = dir / "phi_u_omega.csv";
   io::write_text_atomically(f, csv.str());
+  // The sizes and works of adhesion the data hold (the quick plan has fewer than the paper's), one panel per size.
+  std::set<double> sizes;
+  std::set<double, std::greater<>> works;
+  for (const auto& row : sorted) {
+    sizes.insert(row.c->config.particle.radius * 1e6);
+    works.insert(row.c->config.material.work_of_adhesion * 1e3);
+  }
   std::ostringstream gp;
   // The key in a band above the data (φ ≤ φ_RCP ≈ 0.64), so that it hides no point; each ω a line in U0
   // (`smooth unique`: sorted by U0, the seeds of one speed averaged).
-  gp << "set multiplot layout 2,2\nset logscale x\nset xlabel 'U0 [m/s]'\nset ylabel 'phi'\nset yrange [0:0.9]\n"
+  gp << "set multiplot layout 2,2 title \"Fig. 2: φ(U0, ω) per particle size; " << caption() << "\" font ',10'\n"
+     << "set logscale x\nset xlabel 'U0 [m/s]'\nset ylabel 'φ'\nset yrange [0:0.9]\n"
         "set ytics 0, 0.1, 0.7\nset xrange [0.3:15]\n"
-        "set key left top horizontal maxrows 3 font ',8'\n";
-  for (double rp : {1.0, 5.0, 10.0, 50.0}) {
-    gp << "set title 'r_p = " << rp << " um'\nplot ";
+        "set key inside left top horizontal maxcols 2 samplen 2 font ',8'\n";
+  for (double rp : sizes) {
+    gp << "set title 'r_p = " << fmt_g(rp) << " µm'\nplot ";
     bool first = true;
-    for (double w : {30.0, 20.0, 10.0, 5.0, 1.0, 0.1}) {
-      gp << (first ? "" : ", ") << "'" << local(f) << "' every ::1 using ($1 == " << rp << " && abs($3 - " << w
-         << ") < 1e-9 ? $2 : NaN):6 smooth unique with linespoints title 'w = " << w << " mJ/m2'";
+    for (double w : works) {
+      gp << (first ? "" : ", ") << "'" << local(f) << "' every ::1 using (abs($1 - " << rp << ") < 1e-9 && abs($3 - "
+         << w << ") < 1e-9 ? $2 : NaN):6 smooth unique with linespoints title 'ω = " << fmt_g(w) << " mJ/m²'";
       first = false;
     }
     if (rp == 1.0)
-      gp << ", '-' using 1:2 with points pt 6 ps 2 lc 'black' title 'paper (10 m/s, 30 mJ/m2)'\n10,0.582\ne\n";
+      gp << ", '-' using 1:2 with points pt 6 ps 2 lc 'black' title 'paper (10 m/s, 30 mJ/m²)'\n10,0.582\ne\n";
     gp << "\n";
   }
   gp << "unset multiplot\n";
@@ -314,7 +341,9 @@ void fig_phi_ad(Context& cx, const fs::path& dir) {
                 {"lambda_error", paper::lambda_error}};
   io::write_text_atomically(dir / "phi_ad_fit.json", j.dump(2) + "\n");
   std::ostringstream gp;
-  gp << "set logscale x\nset xlabel 'Ad'\nset ylabel 'phi'\nset yrange [0:0.7]\nset key right top\n"
+  gp << "set title \"Fig. 3: φ(Ad) with the fit φ_RCP - φ = α Ad^λ\\n"
+     << caption() << "\" font ',10'\n"
+     << "set logscale x\nset xlabel 'Ad = ω / (2 ρ_p U0² R)'\nset ylabel 'φ'\nset yrange [0:0.7]\nset key right top\n"
      << "plot '" << local(dir / "phi_ad.csv") << "' every ::1 using 2:3 with points pt 6 title 'adem', (x <= 20 ? "
      << paper::phi_rcp << " - " << paper::alpha << " * x**" << paper::lambda
      << " : NaN) title 'paper fit 0.64 - 0.134 Ad^0.513 (Ad <= 20)' lw 2 dt 2 lc 'red'";
@@ -322,7 +351,7 @@ void fig_phi_ad(Context& cx, const fs::path& dir) {
     gp << ", (x <= 20 ? " << fit.phi_rcp << " - " << fit.alpha << " * x**" << fit.lambda
        << " : NaN) title 'adem fit alpha = " << fmt("%.3f", fit.alpha) << ", lambda = " << fmt("%.3f", fit.lambda)
        << "' lw 2 lc 'blue'";
-  gp << ", 0.125 title '1/2^3' dt 3 lc 'black'\n";
+  gp << ", 0.125 title \"the paper's asymptotic limit φ = 1/2^3 (Ad > 20)\" dt 3 lc 'black'\n";
   plot(cx, dir / "phi_ad.png", gp.str());
 }
 
@@ -343,7 +372,11 @@ void fig_z_ad(Context& cx, const fs::path& dir) {
   j["below_asymptote"]["ad_range"] = {1.0, 20.0};
   io::write_text_atomically(dir / "z_ad_fit.json", j.dump(2) + "\n");
   std::ostringstream gp;
-  gp << "set logscale x\nset xlabel 'Ad'\nset ylabel 'Z'\nset yrange [0:7]\nset arrow from 1, graph 0 to 1, graph 1 "
+  gp << "set title \"Fig. 4: Z(Ad) with the fit Z = a - b log10 Ad (Ad > 1); dotted: the isostatic limits d + 1 "
+        "and 2d\\n"
+     << caption() << "\" font ',10'\n"
+     << "set logscale x\nset xlabel 'Ad = ω / (2 ρ_p U0² R)'\nset ylabel 'Z'\nset yrange [0:7]\nset arrow from 1, "
+        "graph 0 to 1, graph 1 "
         "nohead dt 2\nset key right top\n"
      << "plot '" << local(dir / "z_ad.csv") << "' every ::1 using 2:4 with points pt 6 title 'adem', (x > 1 ? "
      << paper::z_a << " - " << paper::z_b
@@ -364,6 +397,9 @@ struct CaseAnalyses {
   std::vector<std::string> labels;                                     // a..g, in order
   std::map<std::string, std::vector<analysis::PackingAnalysis>> runs;  // label → one per seed
   std::map<std::string, double> ad;
+  std::map<std::string, std::string> what;  // label → its parameters (case_parameters)
+  // The legend entry of a case: "a (Ad = 48)".
+  std::string key(const std::string& label) const { return label + " (Ad = " + fmt_g(ad.at(label)) + ")"; }
 };
 CaseAnalyses table3_cases(Context& cx) {
   CaseAnalyses out;
@@ -373,6 +409,7 @@ CaseAnalyses table3_cases(Context& cx) {
     if (!out.runs.count(label)) out.labels.push_back(label);
     out.runs[label].push_back(analyse_case(pr.second, r));
     out.ad[label] = r["adhesion_parameter"].get<double>();
+    out.what[label] = case_parameters(case_of(pr, r));
   }
   return out;
 }
@@ -416,7 +453,10 @@ void fig_table3(Context& cx, const fs::path& dir) {
   io::write_text_atomically(dir / "table3.md", md.str());
   std::printf("%s", md.str().c_str());
   std::ostringstream gp;
-  gp << "set multiplot layout 1,2\nset logscale x\nset xlabel 'Ad'\nset key left bottom\nset ylabel 'phi'\n"
+  gp << "set multiplot layout 1,2 title \"Table 3: φ and Z of cases a–g (mean ± sd over the seeds) against the "
+        "paper's\\n"
+     << caption() << "\" font ',10'\n"
+     << "set logscale x\nset xlabel 'Ad'\nset key left bottom\nset ylabel 'φ'\n"
      << "plot '" << local(dir / "table3.csv")
      << "' every ::1 using 2:4:5 with yerrorbars pt 7 title 'adem', '' every ::1 "
      << "using 2:6 with points pt 6 ps 2 title 'paper'\nset ylabel 'Z'\nset key left bottom\n"
@@ -431,7 +471,9 @@ void fig_z_distribution(Context& cx, const fs::path& dir) {
   const auto cs = table3_cases(cx);
   std::ostringstream csv, gp;
   csv << "case,Z,probability,fit_mean,fit_variance,fit_amplitude\n";
-  gp << "set xlabel 'Z'\nset ylabel 'P(Z)'\nset xrange [-0.5:10.5]\nset key right top\nplot ";
+  gp << "set title \"Fig. 5: P(Z) of the Table 3 cases (pooled over the seeds) with their normal fits (lines)\" "
+        "font ',10'\nset xlabel 'Z (contacts of a particle)'\nset ylabel 'P(Z)'\nset xrange [-0.5:10.5]\n"
+        "set key right top\nplot ";
   int k = 0;
   for (const auto& label : cs.labels) {
     std::vector<double> count;
@@ -451,7 +493,7 @@ void fig_z_distribution(Context& cx, const fs::path& dir) {
       csv << label << ',' << z << ',' << prob[z] << ',' << fit.mean << ',' << fit.variance << ',' << fit.amplitude
           << '\n';
     gp << (k ? ", " : "") << "'" << local(dir / "z_distribution.csv") << "' every ::1 using ((strcol(1) eq '" << label
-       << "') ? $2 : NaN):3 with points pt 7 lc " << k + 1 << " title '" << label << "'";
+       << "') ? $2 : NaN):3 with points pt 7 lc " << k + 1 << " title '" << cs.key(label) << "'";
     if (fit.ok)
       gp << ", " << fit.amplitude << " / sqrt(2 * pi * " << fit.variance << ") * exp(-(x - " << fit.mean
          << ")**2 / (2 * " << fit.variance << ")) lc " << k + 1 << " notitle";
@@ -473,11 +515,13 @@ void fig_gr(Context& cx, const fs::path& dir) {
       csv << label << ',' << rdf.r[b] / rdf.diameter << ',' << rdf.g[b] << ',' << rdf.error[b] << '\n';
   }
   io::write_text_atomically(dir / "gr.csv", csv.str());
-  gp << "set xlabel 'r / d'\nset ylabel 'g(r) (shifted by 2 per case)'\nset xrange [0:5]\nset key right top\nplot ";
+  gp << "set title \"Fig. 6: radial distribution g(r) of the Table 3 cases (first seed)\" font ',10'\n"
+        "set xlabel 'r / d (centre distance in diameters)'\nset ylabel 'g(r) (shifted by 2 per case)'\n"
+        "set xrange [0:5]\nset key right top\nplot ";
   int k = 0;
   for (const auto& label : cs.labels) {
     gp << (k ? ", " : "") << "'" << local(dir / "gr.csv") << "' every ::1 using ((strcol(1) eq '" << label
-       << "') ? $2 : NaN):($3 + " << 2 * k << ") with lines lw 1.5 title '" << label << "'";
+       << "') ? $2 : NaN):($3 + " << 2 * k << ") with lines lw 1.5 title '" << cs.key(label) << "'";
     ++k;
   }
   gp << "\n";
@@ -543,11 +587,20 @@ void fig_signed_forces(Context& cx, const fs::path& dir) {
   const auto& pr = cx.plan("table3");
   std::ostringstream csv, gp, net;
   csv << "case,f_lo,f_hi,density\n";
-  gp << "set multiplot layout 2,2\nunset key\nset palette defined (-2 'blue', 0 'grey', 2 'red')\nset cbrange [-2:2]\n"
-        "set cblabel 'f (> 0 attractive)'\nset view 70,30\nset xyplane at 0\n";
-  std::ostringstream hist;
-  for (const char* label : {"a", "c", "e", "g"}) {
-    if (!cs.runs.count(label)) continue;
+  // The paper's panels are cases a, c, e, g; a plan without some of them (the quick one has a–e) draws the others
+  // and the title says which are missing.
+  std::vector<std::string> shown, missing;
+  for (const char* label : {"a", "c", "e", "g"}) (cs.runs.count(label) ? shown : missing).push_back(label);
+  std::string missing_text;
+  for (const auto& m : missing) missing_text += (missing_text.empty() ? "" : ", ") + m;
+  gp << "set multiplot layout 2,2 title \"Fig. 7: normal-force networks (first seed), each contact coloured by "
+        "f = F_n / <|F_n|> (> 0 attractive)"
+     << (missing.empty() ? "" : "; not in this plan: " + missing_text) << "\" font ',10'\n"
+     << "unset key\nset palette defined (-2 'blue', 0 'grey', 2 'red')\nset cbrange [-2:2]\n"
+        "set cblabel 'f'\nset colorbox vertical user origin graph 1.08, graph 0.2 size graph 0.04, graph 0.6\n"
+        "set rmargin 8\nset view 70,30\nset xyplane at 0\nset xlabel 'x [µm]'\nset ylabel 'y [µm]'\n";
+  for (const auto& label_text : shown) {
+    const char* label = label_text.c_str();
     const auto& a = cs.runs.at(label).front();
     const auto& sn = a.forces.signed_normal;
     for (std::size_t b = 0; b < sn.linear.centre.size(); ++b)
@@ -569,7 +622,7 @@ void fig_signed_forces(Context& cx, const fs::path& dir) {
         }
       const fs::path f = dir / (std::string("signed_network_") + label + ".csv");
       io::write_text_atomically(f, n.str());
-      gp << "set title '(" << label << ") Ad = " << fmt("%.3g", cs.ad.at(label)) << "'\nsplot '" << local(f)
+      gp << "set title \"(" << label << ") " << cs.what.at(label) << "\" font ',9'\nsplot '" << local(f)
          << "' every ::1 using 1:2:3:4:5:6:7 with vectors nohead lw 1 lc palette\n";
       break;
     }
@@ -578,12 +631,13 @@ void fig_signed_forces(Context& cx, const fs::path& dir) {
   io::write_text_atomically(dir / "signed_forces.csv", csv.str());
   plot(cx, dir / "signed_networks.png", gp.str());
   std::ostringstream gh;
-  gh << "set xlabel 'f = F_n / <|F_n|>  (> 0 attractive)'\nset ylabel 'P(f)'\nset logscale y\nset key right top\nplot ";
+  gh << "set title \"Fig. 7: distribution of the signed normal force (first seed)"
+     << (missing.empty() ? "" : "; not in this plan: " + missing_text) << "\" font ',10'\n"
+     << "set xlabel 'f = F_n / <|F_n|>  (> 0 attractive)'\nset ylabel 'P(f)'\nset logscale y\nset key right top\nplot ";
   int k = 0;
-  for (const char* label : {"a", "c", "e", "g"}) {
-    if (!cs.runs.count(label)) continue;
+  for (const auto& label : shown) {
     gh << (k++ ? ", " : "") << "'" << local(dir / "signed_forces.csv") << "' every ::1 using ((strcol(1) eq '" << label
-       << "') ? ($2 + $3) / 2 : NaN):($4 > 0 ? $4 : NaN) with linespoints title '" << label << "'";
+       << "') ? ($2 + $3) / 2 : NaN):($4 > 0 ? $4 : NaN) with linespoints title '" << cs.key(label) << "'";
   }
   gh << "\n";
   plot(cx, dir / "signed_forces.png", gh.str());
@@ -622,16 +676,53 @@ void fig_unsigned_forces(Context& cx, const fs::path& dir) {
   io::write_text_atomically(dir / "force_tail_fits.csv", fits.str());
   io::write_text_atomically(dir / "force_tail_fits.md", md.str());
   std::printf("%s", md.str().c_str());
+  // Each case's two fits drawn over their ranges (P(f) = fraction·f^θ e^{-βf - ln norm}, analysis/forces.hpp; the
+  // large-force range runs to the largest force, drawn to f = 20), and the paper's exponents as black guides
+  // through case a's fits: f^θ at the top of its small-force range, e^{-βf} at the foot of its large-force range.
+  auto fit_curve = [](const analysis::GammaFit& g) {
+    std::ostringstream e;
+    e.precision(10);
+    e << "(x >= " << g.lo << " && x <= " << (std::isfinite(g.hi) ? g.hi : 20.0) << " ? " << g.fraction << " * x**("
+      << g.theta << ") * exp(-(" << g.rate << ") * x - (" << g.log_norm << ")) : NaN)";
+    return e.str();
+  };
+  auto fit_at = [](const analysis::GammaFit& g, double f) {
+    return g.fraction * std::pow(f, g.theta) * std::exp(-g.rate * f - g.log_norm);
+  };
   std::ostringstream gp;
-  gp << "set multiplot layout 1,2\nset logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset xlabel "
-        "'f'\nset ylabel 'P(f)'\nset key left bottom\n";
+  gp << "set multiplot layout 1,2 title \"Fig. 8: P(f) of the unsigned contact forces (first seed) with the tail fits "
+        "P ∝ f^{θ} (small f) and P ∝ exp(-βf) (large f): dashed ours, black the paper's exponents\" font ',10'\n"
+     << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset ylabel 'P(f)'\n"
+        "set key left bottom font ',9'\nset yrange [1e-4:*]\n";
   for (const char* kind : {"normal", "tangential"}) {
-    gp << "set title '" << kind << "'\nplot ";
+    const bool n = std::string(kind) == "normal";
+    gp << "set title '" << kind << "'\nset xlabel '" << (n ? "f = |F_n| / <|F_n|>" : "f = |F_t| / <|F_t|>")
+       << "'\nplot ";
     int k = 0;
-    for (const auto& label : cs.labels)
-      gp << (k++ ? ", " : "") << "'" << local(dir / "unsigned_forces.csv") << "' every ::1 using ((strcol(1) eq '"
-         << label << "' && strcol(2) eq '" << kind << "') ? $3 : NaN):($4 > 0 ? $4 : NaN) with linespoints title '"
-         << label << "'";
+    for (const auto& label : cs.labels) {
+      const auto& fa = cs.runs.at(label).front().forces;
+      const auto& d = n ? fa.normal : fa.tangential;
+      ++k;
+      gp << (k > 1 ? ", " : "") << "'" << local(dir / "unsigned_forces.csv") << "' every ::1 using ((strcol(1) eq '"
+         << label << "' && strcol(2) eq '" << kind << "') ? $3 : NaN):($4 > 0 ? $4 : NaN) with points pt 7 ps 0.6 lc "
+         << k << " title '" << cs.key(label) << "'";
+      for (const auto* g : {&d.fits.small, &d.fits.large})
+        if (g->ok) gp << ", " << fit_curve(*g) << " with lines dt 2 lw 1.5 lc " << k << " notitle";
+    }
+    if (!cs.labels.empty()) {
+      const auto& fa = cs.runs.at(cs.labels.front()).front().forces;
+      const auto& d = n ? fa.normal : fa.tangential;
+      const double theta = n ? paper::theta_normal : paper::theta_tangential;
+      const double beta = n ? paper::beta_normal : paper::beta_tangential;
+      const auto& sm = d.fits.small;
+      const auto& lg = d.fits.large;
+      if (sm.ok)
+        gp << ", (x >= " << sm.lo << " && x <= " << sm.hi << " ? " << fit_at(sm, sm.hi) << " * (x / " << sm.hi << ")**"
+           << theta << " : NaN) with lines lw 2 lc 'black' title 'paper θ = " << theta << "'";
+      if (lg.ok)
+        gp << ", (x >= " << lg.lo << " && x <= 20 ? " << fit_at(lg, lg.lo) << " * exp(-" << beta << " * (x - " << lg.lo
+           << ")) : NaN) with lines lw 2 dt 4 lc 'black' title 'paper β = " << beta << "'";
+    }
     gp << "\n";
   }
   gp << "unset multiplot\n";
@@ -741,12 +832,7 @@ json make(const Options& o) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   // What every figure's phi and Z are (docs/reproduction.md, "The protocol" and "Which reading of the slab").
-  char reading[256];
-  std::snprintf(reading, sizeof reading,
-                "phi and Z: the %s reading of the slab 0.3h-0.8h; protocol: the plans' (stream below Ad = %g, "
-                "sequential above)",
-                analysis::to_string(analysis::figure_reading), workflow::paper_stream_below_ad);
-  std::printf("%s\n", reading);
+  std::printf("%s\n", caption().c_str());
   std::vector<std::string> said;
   for (const auto* f : chosen) {
     const fs::path dir = cx.out / f->name;

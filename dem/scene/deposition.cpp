@@ -146,8 +146,9 @@ void Deposition::rebuild_all() {
   build_lists();
 }
 
-// A release at random (x, y) at height max(H, z_top + 2 r_p), at least a skin away from every particle,
-// including those still in flight (up to 100 draws of (x, y); then above the highest of them).
+// A release at random (x, y) at height max(H, z_top + 2 r_p), z_top the top of the packing (Population::packed_top),
+// at least a skin away from every particle, including those in the air (up to 100 draws of (x, y); then above the
+// highest particle, in the air or not).
 void Deposition::release_next() {
   core::ParticleStore& p = pop_.p;
   const auto i = static_cast<std::uint32_t>(next_release_++);
@@ -167,7 +168,9 @@ void Deposition::release_next() {
   };
   Vec3 x(u(rng_), u(rng_), z);
   for (int attempt = 1; attempt < 100 && !clear_of_others(x); ++attempt) x = Vec3(u(rng_), u(rng_), z);
-  if (!clear_of_others(x)) x.z() = std::max(z, flights_.top_of_flights(p, time_, r));
+  // No clear (x, y) at that height (a crowd of rebounds around it): above everything, flights and particles.
+  if (!clear_of_others(x))
+    x.z() = std::max({z, flights_.top_of_flights(p, time_, r), pop_.packing_top(-1) + r + skin});
   p.x[i] = x;
   p.v[i] = Vec3(0.0, 0.0, -cfg_.deposition.velocity);
   p.w[i] = Vec3::Zero();

@@ -76,7 +76,7 @@ if command -v gnuplot > /dev/null; then
   done
 fi
 # The figures say which reading and protocol made them.
-grep -q "phi and Z: the surface reading" "$work/log" && grep -q '"reading": "surface"' "$work/f/figures.json" && ok \
+grep -q "φ, Z: the surface reading" "$work/log" && grep -q '"reading": "surface"' "$work/f/figures.json" && ok \
   || ko "the reading is not announced"
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "dem/common/error.hpp"
 #include "dem/scene/deposition.hpp"
@@ -178,6 +179,42 @@ TEST_CASE("a stream release clears the packing, not a rebound in the air", "[dep
       CHECK(p.x[1].z() == Approx(c.deposition.release_height - c.deposition.velocity * tau -
                                  0.5 * c.deposition.gravity * tau * tau)
                               .margin(c.deposition.velocity * d.time_step()));
+    }
+  }
+}
+
+// A release with no clear (x, y) at its height goes above everything. A stream in a 4 r_p box releasing every
+// 0.1 r_p/U0 finds some twenty particles, still falling, within two diameters of the release height, and their
+// discs of exclusion cover the box: no draw of (x, y) is clear. With the flights off those particles are active ones
+// in the air, not flights: the release must clear them all the same (an engine that only clears flights releases
+// into them, and the next force pass stops on the overlap).
+TEST_CASE("a crowded release goes above every particle in the air, flight or not", "[deposition][release]") {
+  for (const bool flights : {false, true}) {
+    SceneConfig c;
+    c.particle.radius = 5e-5;
+    c.deposition.velocity = 1.0;
+    c.deposition.count = 30;
+    c.deposition.box_length = 4.0 * c.particle.radius;
+    c.deposition.release_height = 100.0 * c.particle.radius;
+    c.deposition.mode = "stream";
+    c.deposition.release_period = 0.1 * c.particle.radius / c.deposition.velocity;
+    c.run.analytic_flight = flights;
+    resolve(c);
+    Deposition d(c);
+    d.stop_at(c.deposition.release_period * 29.5);  // the last released, nothing landed yet
+    REQUIRE_NOTHROW(d.run());
+    REQUIRE(d.released() == 30);
+    if (!flights) {  // all integrated: no two of them closer than touching
+      const auto& p = d.particles();
+      double closest = std::numeric_limits<double>::infinity();
+      const double L = c.deposition.box_length;
+      for (std::size_t a = 0; a < 30; ++a)
+        for (std::size_t b = a + 1; b < 30; ++b) {
+          Vec3 r = p.x[b] - p.x[a];
+          for (int k = 0; k < 2; ++k) r[k] -= L * std::round(r[k] / L);
+          closest = std::min(closest, r.norm());
+        }
+      CHECK(closest >= 2.0 * c.particle.radius);
     }
   }
 }
