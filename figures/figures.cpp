@@ -341,15 +341,15 @@ void fig_phi_ad(Context& cx, const fs::path& dir) {
                 {"lambda_error", paper::lambda_error}};
   io::write_text_atomically(dir / "phi_ad_fit.json", j.dump(2) + "\n");
   std::ostringstream gp;
-  gp << "set title \"Fig. 3: φ(Ad) with the fit φ_RCP - φ = α Ad^λ\\n"
+  gp << "set title \"Fig. 3: φ(Ad) with the fit φ_{RCP} - φ = α Ad^{λ}\\n"
      << caption() << "\" font ',10'\n"
      << "set logscale x\nset xlabel 'Ad = ω / (2 ρ_p U0² R)'\nset ylabel 'φ'\nset yrange [0:0.7]\nset key right top\n"
      << "plot '" << local(dir / "phi_ad.csv") << "' every ::1 using 2:3 with points pt 6 title 'adem', (x <= 20 ? "
      << paper::phi_rcp << " - " << paper::alpha << " * x**" << paper::lambda
-     << " : NaN) title 'paper fit 0.64 - 0.134 Ad^0.513 (Ad <= 20)' lw 2 dt 2 lc 'red'";
+     << " : NaN) title 'paper fit 0.64 - 0.134 Ad^{0.513} (Ad ≤ 20)' lw 2 dt 2 lc 'red'";
   if (fit.ok)
     gp << ", (x <= 20 ? " << fit.phi_rcp << " - " << fit.alpha << " * x**" << fit.lambda
-       << " : NaN) title 'adem fit alpha = " << fmt("%.3f", fit.alpha) << ", lambda = " << fmt("%.3f", fit.lambda)
+       << " : NaN) title 'adem fit α = " << fmt("%.3f", fit.alpha) << ", λ = " << fmt("%.3f", fit.lambda)
        << "' lw 2 lc 'blue'";
   gp << ", 0.125 title \"the paper's asymptotic limit φ = 1/2^3 (Ad > 20)\" dt 3 lc 'black'\n";
   plot(cx, dir / "phi_ad.png", gp.str());
@@ -562,8 +562,10 @@ void fig_profiles(Context& cx, const fs::path& dir) {
   }
   io::write_text_atomically(dir / "profiles.csv", csv.str());
   io::write_text_atomically(dir / "profile_readings.csv", lines.str());
-  gp << "set multiplot layout 1," << std::max<std::size_t>(1, shown.size()) << "\nset xlabel 'phi(z)'\n"
-     << "set ylabel 'z / d'\nset xrange [0:0.8]\nset key bottom right\n";
+  gp << "set multiplot layout 1," << std::max<std::size_t>(1, shown.size()) << " title \"φ(z) in layers of "
+     << fmt_g(analysis::default_profile_bin_d) << " d (first seed); green: the slab 0.3h–0.8h of the figures' reading ("
+     << analysis::to_string(analysis::figure_reading) << "), grey dashed: that of the top reading\" font ',10'\n"
+     << "set xlabel 'φ(z)'\nset ylabel 'z / d (height in diameters)'\nset xrange [0:0.8]\nset key bottom right\n";
   for (const auto& label : shown) {
     // The slabs: the figures' reading (solid) and the top reading (dashed).
     gp << "unset arrow\n";
@@ -571,8 +573,8 @@ void fig_profiles(Context& cx, const fs::path& dir) {
       gp << "set arrow from 0," << z << " to 0.8," << z << " nohead lc 'dark-green' lw 1.5\n";
     for (double z : {top_slab[label].first, top_slab[label].second})
       gp << "set arrow from 0," << z << " to 0.8," << z << " nohead lc 'gray50' dt 2\n";
-    gp << "set title '" << label << ": Ad = " << fmt_g(cs.ad.at(label)) << "'\nplot '" << local(dir / "profiles.csv")
-       << "' every ::1 using ((strcol(1) eq '" << label << "') ? $4 : NaN):3 with lines lw 1.5 title 'phi(z)'\n";
+    gp << "set title \"(" << label << ") " << cs.what.at(label) << "\" font ',8'\nplot '" << local(dir / "profiles.csv")
+       << "' every ::1 using ((strcol(1) eq '" << label << "') ? $4 : NaN):3 with lines lw 1.5 title 'φ(z)'\n";
   }
   gp << "unset multiplot\n";
   plot(cx, dir / "profiles.png", gp.str());
