@@ -16,6 +16,16 @@ std::size_t member_slot(const std::vector<std::uint32_t>& members, std::uint32_t
   return static_cast<std::size_t>(std::lower_bound(members.begin(), members.end(), i) - members.begin());
 }
 
+// The time until a body at height z0 rising at vz comes within reach of the lid, z0 + vz τ - ½ g τ² = z_reach (the
+// earlier root); +inf if it turns back below it, 0 if it is there already. z_reach = lid - (radius + skin).
+double time_to_lid(double z0, double vz, double z_reach, double g) {
+  if (!std::isfinite(z_reach)) return inf;
+  if (z0 >= z_reach) return 0.0;
+  const double disc = vz * vz - 2.0 * g * (z_reach - z0);
+  if (vz <= 0.0 || disc < 0.0) return inf;
+  return (vz - std::sqrt(disc)) / g;
+}
+
 // Positive root τ of z0 + vz τ - ½ g τ² = z_target, for z0 > z_target (the particle gets there on the way down).
 double time_to_height(double z0, double vz, double z_target, double g) {
   const double drop = z0 - z_target;
@@ -118,6 +128,7 @@ void Flights::start(Population& pop, std::uint32_t i, double t) {
 
 void Flights::maybe_take_off(Population& pop, std::uint32_t i, std::uint32_t contacts, double t) {
   if (!s_.single || contacts != 0) return;
+  if (pop.p.x[i].z() + pop.p.radius[i] + 3.0 * s_.skin > s_.lid) return;  // at the lid: its contact is integrated
   if (gap_to_obstacles(pop, i, pop.p.x[i]) <= 3.0 * s_.skin) return;
   start(pop, i, t);
 }
@@ -142,8 +153,10 @@ void Flights::schedule(const Population& pop, std::uint32_t i, double t) {
       const double rho2 = d.x() * d.x() + d.y() * d.y();
       if (rho2 >= D * D) return;
       const double h = std::sqrt(D * D - rho2);
-      if (x.z() >= p.x[k].z() + h) z_hit = std::max(z_hit, p.x[k].z() + h);
-      else if (x.z() > p.x[k].z() - h) z_hit = x.z();  // within reach now
+      if (x.z() >= p.x[k].z() + h)
+        z_hit = std::max(z_hit, p.x[k].z() + h);
+      else if (x.z() > p.x[k].z() - h)
+        z_hit = x.z();  // within reach now
     });
     tau = time_to_height(x.z(), v.z(), z_hit, g);
   } else {
@@ -155,6 +168,7 @@ void Flights::schedule(const Population& pop, std::uint32_t i, double t) {
       tau_gap = 2.0 * free / (u + std::sqrt(u * u + 2.0 * g * free));  // u τ + ½ g τ² = free
     }
     tau = std::max(tau_top, tau_gap);
+    tau = std::min(tau, time_to_lid(x.z(), v.z(), s_.lid - ri - skin, g));
   }
   static_wake_[i] = t + tau;
   schedule_against_flights(p, i, t);
@@ -377,14 +391,14 @@ void Flights::schedule_rigid(const Population& pop, std::uint32_t key, double t)
     const double u = v_c.norm() + b.max_orbital_speed(k);
     tau_gap = std::min(tau_gap, 2.0 * free / (u + std::sqrt(u * u + 2.0 * g * free)));
   }
-  f.static_wake = t + std::max(tau_top, tau_gap);
+  f.static_wake = t + std::min(std::max(tau_top, tau_gap), time_to_lid(x_c.z(), v_c.z(), s_.lid - R - s_.skin, g));
   schedule_rigid_against_flights(pop.p, f, t);
 }
 
 void Flights::schedule_rigid_against_flights(const ParticleStore& p, RigidFlight& f, double t) {
   const std::uint32_t key = f.members.front();
-  const FlightReach other =
-      reach_of_flights(p, s_.box.wrap(f.body.centre(t)), f.body.centre_velocity(t), f.body.bounding_radius(), t, -1, key);
+  const FlightReach other = reach_of_flights(p, s_.box.wrap(f.body.centre(t)), f.body.centre_velocity(t),
+                                             f.body.bounding_radius(), t, -1, key);
   const double tau = std::min(f.static_wake - t, other.tau);
   f.recheck = other.horizon < tau && other.horizon > 0.0;
   f.wake = t + std::min(tau, other.horizon);

@@ -20,6 +20,7 @@
 // as at the start of the flight. Rigid flights exist between two releases only (landed before each release, so
 // a checkpoint never holds one).
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -44,6 +45,7 @@ struct FlightSettings {
   double quiet_time = 0.0;   // how long it must stay so [s]
   bool single = true;        // run.analytic_flight
   bool rigid = true;         // run.rigid_flight (with single)
+  double lid = std::numeric_limits<double>::infinity();  // the lid's height [m] (ForcePass::set_lid); +inf: none
 };
 
 class Flights {

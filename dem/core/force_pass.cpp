@@ -7,6 +7,7 @@
 
 #include "dem/common/check.hpp"
 #include "dem/common/error.hpp"
+#include "dem/contact/hertz.hpp"
 
 namespace adem::core {
 
@@ -28,7 +29,8 @@ void ForcePass::reset(std::size_t particles) {
   x_at_build_.assign(particles, Vec3::Zero());
 }
 
-void ForcePass::build(const ParticleStore& p, std::vector<std::uint32_t>& active, CellGrid& grid, const PeriodicBox& box) {
+void ForcePass::build(const ParticleStore& p, std::vector<std::uint32_t>& active, CellGrid& grid,
+                      const PeriodicBox& box) {
   std::sort(active.begin(), active.end());
   pairs_.clear();
   for (std::uint32_t i : active) grid.move(i, p.x[i]);
@@ -62,7 +64,7 @@ void ForcePass::build_all(const ParticleStore& p, std::vector<std::uint32_t>& ac
 
 template <bool General>
 void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
-                            const PassStep& s, EnergyLedger& ledger, const ExternalLoads* loads, ContactProbe* probe) {
+                     const PassStep& s, EnergyLedger& ledger, const ExternalLoads* loads, ContactProbe* probe) {
   ForceEvents& ev = events_;
   // Locals: the stores into the particle arrays below could alias members and arguments, which would make the
   // compiler reload them at every pair.
@@ -70,8 +72,10 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
   const std::int64_t step = s.step;
   const PeriodicBox bx = box;
   auto image = [&bx](const Vec3& d) {
-    if constexpr (General) return bx.min_image(d);
-    else return bx.periodic_image(d);
+    if constexpr (General)
+      return bx.min_image(d);
+    else
+      return bx.periodic_image(d);
   };
   std::int64_t checks = 0, evaluations = 0;
   if (General && probe) probe->entries.clear();
@@ -106,12 +110,12 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
           if (k.delta > max_overlap)
             // What tells a missed contact (no record: the pair was not evaluated while it closed) from a collision
             // too fast for the model (a record, and an approach rate of tens of m/s): both are in the message.
-            throw NumericalError("overlap " + check::format_value(k.delta / p.radius[i]) +
-                                 " r_p between particles " + std::to_string(i) + " and " + std::to_string(j) +
+            throw NumericalError("overlap " + check::format_value(k.delta / p.radius[i]) + " r_p between particles " +
+                                 std::to_string(i) + " and " + std::to_string(j) +
                                  " at t = " + check::format_value(time) + " s (step " + std::to_string(step) +
                                  "; approach rate " + check::format_value(k.delta_rate) + " m/s, " +
-                                 (e.rec ? "in contact before this step" : "not in contact before this step") +
-                                 ", j " + (j_active ? "active" : "asleep") + "): the run blew up or dt is too large");
+                                 (e.rec ? "in contact before this step" : "not in contact before this step") + ", j " +
+                                 (j_active ? "active" : "asleep") + "): the run blew up or dt is too large");
           const bool mirrored = i > j;  // listed from its larger index: the table's history is seen from j
           auto as_seen = [mirrored](const contact::ContactHistory& hh) {
             return mirrored ? contact::seen_from_other_side(hh) : hh;
@@ -126,12 +130,16 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
               table_.pairs.erase(pair_key(i, j));
               e.rec = nullptr;
               ev.disturbed.push_back(i);
-              if (j_active) ev.disturbed.push_back(j); else ev.wake.push_back({j, WakeCause::broken});
+              if (j_active)
+                ev.disturbed.push_back(j);
+              else
+                ev.wake.push_back({j, WakeCause::broken});
             }
             continue;
           }
           if (!e.rec) e.rec = &table_.pairs[pair_key(i, j)];
-          if (energy_on) ledger.book_limits(law, pp_, k, as_seen(e.rec->history), h, cf, dt);  // (before it is overwritten)
+          if (energy_on)
+            ledger.book_limits(law, pp_, k, as_seen(e.rec->history), h, cf, dt);  // (before it is overwritten)
           e.rec->history = as_seen(h);
           ++count_[i];
           p.f[i] += cf.force_i;
@@ -218,6 +226,19 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
         }
       },
       law_);
+  // The lid (set_lid): a frictionless elastic Hertz push down on what reaches it; conservative (its energy is in
+  // stored_energy), so the ledger books nothing.
+  if (lid_ < std::numeric_limits<double>::infinity())
+    for (std::uint32_t i : active) {
+      const double d = p.x[i].z() + p.radius[i] - lid_;
+      if (d <= 0.0) continue;
+      if (d > max_overlap)
+        throw NumericalError("overlap " + check::format_value(d / p.radius[i]) + " r_p between particle " +
+                             std::to_string(i) + " and the lid at t = " + check::format_value(time) +
+                             " s: the run blew up or dt is too large");
+      p.f[i].z() -= contact::hertz::force(p.radius[i], pw_.E, d);
+      ++evaluations;
+    }
   ev.pair_checks = checks;
   ev.evaluations = evaluations;
 }
@@ -246,8 +267,8 @@ std::vector<OutputContact> ForcePass::contacts(const ParticleStore& p, const Per
           const auto k = contact::sphere_plane(p.x[i].z(), Vec3::UnitZ(), p.v[i], p.w[i], p.radius[i]);
           contact::ContactHistory h = rec.history;
           const auto cf = law.evaluate(pw_, k, h, 0.0);
-          out.push_back({i, -1, k.n, cf.normal_force, cf.elastic_normal_force, cf.tangential_force, k.delta,
-                         cf.contact_radius});
+          out.push_back(
+              {i, -1, k.n, cf.normal_force, cf.elastic_normal_force, cf.tangential_force, k.delta, cf.contact_radius});
         }
         for (std::uint64_t key : keys) {
           const auto i = static_cast<std::uint32_t>(key >> 32), j = static_cast<std::uint32_t>(key & 0xffffffffu);
@@ -257,8 +278,8 @@ std::vector<OutputContact> ForcePass::contacts(const ParticleStore& p, const Per
           contact::ContactHistory h = table_.pairs.at(key).history;
           const auto cf = law.evaluate(pp_, k, h, 0.0);
           if (!cf.in_contact) continue;
-          out.push_back({i, j, k.n, cf.normal_force, cf.elastic_normal_force, cf.tangential_force, k.delta,
-                         cf.contact_radius});
+          out.push_back(
+              {i, j, k.n, cf.normal_force, cf.elastic_normal_force, cf.tangential_force, k.delta, cf.contact_radius});
         }
       },
       law_);
@@ -290,6 +311,10 @@ contact::ContactEnergy ForcePass::stored_energy(const ParticleStore& p, const Pe
         }
       },
       law_);
+  if (lid_ < std::numeric_limits<double>::infinity())
+    for (std::uint32_t i = 0; i < p.size(); ++i)
+      if (p.state[i] == State::active)
+        s.normal += contact::hertz::energy(p.radius[i], pw_.E, p.x[i].z() + p.radius[i] - lid_);
   return s;
 }
 

@@ -94,6 +94,10 @@ class ForcePass {
   const contact::PairConstants& pair_constants() const { return pp_; }
   const contact::PairConstants& floor_constants() const { return pw_; }
   bool has_floor() const { return floor_; }
+  // A lid: the plane z = lid facing down, frictionless, without adhesion or damping (a Hertz contact with the floor's
+  // modulus, U = (8/15)·E·sqrt(r)·δ^(5/2)): it mirrors what rises into it. +inf: none.
+  void set_lid(double z) { lid_ = z; }
+  double lid() const { return lid_; }
   // How far beyond touching a contact can exist (the JKR neck, δ_C; 0 for Hertz), over pairs and the floor [m].
   double range() const { return range_; }
   double skin() const { return skin_; }
@@ -161,6 +165,7 @@ class ForcePass {
   contact::PairConstants pp_, pw_;
   bool floor_ = false;
   double range_ = 0.0, skin_ = 0.0, max_overlap_ = std::numeric_limits<double>::infinity();
+  double lid_ = std::numeric_limits<double>::infinity();
   ContactTable table_;
   std::vector<PairEntry> pairs_;
   std::vector<std::uint32_t> count_;  // contacts of each active particle in the last evaluation

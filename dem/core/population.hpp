@@ -26,17 +26,6 @@ struct Population {
       if (static_cast<std::int64_t>(i) != except) top = std::max(top, p.x[i].z() + p.radius[i]);
     return top;
   }
-  // The top (z + r) of the packing that a release must clear (docs/deposition.md, "Release"): the sleepers and the
-  // active particles touching something (`touching(i)`: contacts of the last force pass). An active particle touching
-  // nothing is in the air — a rebound integrated step by step when analytic flights are off — and is no more part of
-  // the packing than a flight is (the release avoids it as it avoids flights: by its clearance).
-  template <class Touching>
-  double packed_top(const Touching& touching) const {
-    double top = top_sleeping;
-    for (std::uint32_t i : active)
-      if (touching(i) > 0) top = std::max(top, p.x[i].z() + p.radius[i]);
-    return top;
-  }
   // i becomes active: integrated from the next step, binned in the grid.
   void activate(std::uint32_t i) {
     p.state[i] = State::active;

@@ -49,6 +49,8 @@ std::vector<Key> keys(SceneConfig& c) {
       {"deposition.mode", &d.mode, "release protocol: sequential | stream"},
       {"deposition.release_period", &d.release_period, "stream mode: time between releases [s]"},
       {"deposition.gravity", &d.gravity, "gravitational acceleration g [m/s^2] along -z (> 0; the paper: 9.81)"},
+      {"deposition.lid_height", &d.lid_height,
+       "height [m] of a frictionless elastic lid that mirrors rebounds back down; 0 = none (the paper's open box)"},
       {"run.seed", &r.seed, "random seed (release positions)"},
       {"run.time_step_fraction", &r.time_step_fraction, "dt = fraction x shortest contact period"},
       {"run.time_step", &r.time_step, "fixed time step [s]; 0 = derived from the fraction"},
@@ -213,6 +215,13 @@ void resolve(SceneConfig& cfg) {
     throw InputError("deposition.box_length", "must be >= 4 r_p (" + check::format_value(4.0 * rp) + " m), got " +
                                                   check::format_value(d.box_length));
   if (d.release_height == 0.0) d.release_height = 4.0 * d.box_length;
+  check::non_negative("deposition.lid_height", d.lid_height, "m");
+  // A released particle must fit under the lid with a skin to spare.
+  const double lid_min = d.release_height + rp * (1.0 + r.skin);
+  if (d.lid_height > 0.0 && d.lid_height <= lid_min)
+    throw InputError("deposition.lid_height", "must be above the release height + r_p (1 + run.skin) = " +
+                                                  check::format_value(lid_min) + " m, got " +
+                                                  check::format_value(d.lid_height));
   // Without adhesion the paper's rolling resistance (∝ F_C) vanishes: a sphere set rolling on the floor rolls for
   // ever, and a sequential deposition, which waits for rest before each release, never goes on (docs/physics.md,
   // "Rolling friction").

@@ -24,6 +24,7 @@ struct DepositionParams {
   std::string mode = "sequential"; // sequential | stream
   double release_period = 0.0;     // stream mode [s]; 0 -> the time to fall one diameter at U0... see resolve()
   double gravity = contact::gravity;  // g [m/s²] along -z (the paper: 9.81); > 0, so that every rebound comes back
+  double lid_height = 0.0;         // [m]; 0 = none: a frictionless elastic lid that mirrors rebounds (docs/deposition.md)
 };
 
 struct RunParams {

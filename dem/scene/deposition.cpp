@@ -83,6 +83,7 @@ struct Deposition::Setup {
     flights.quiet_time = sleep.quiet_time;
     flights.single = cfg.run.analytic_flight;
     flights.rigid = cfg.run.rigid_flight;
+    if (d.lid_height > 0.0) flights.lid = d.lid_height;
   }
 };
 
@@ -99,6 +100,7 @@ Deposition::Deposition(const SceneConfig& cfg, const Setup& s)
       sleep_(s.sleep, static_cast<std::size_t>(cfg.deposition.count)),
       flights_(s.flights, static_cast<std::size_t>(cfg.deposition.count)) {
   const auto n = static_cast<std::size_t>(cfg_.deposition.count);
+  if (cfg_.deposition.lid_height > 0.0) pass_.set_lid(cfg_.deposition.lid_height);
   core::ParticleStore& p = pop_.p;
   p.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -149,14 +151,42 @@ void Deposition::rebuild_all() {
 // A release at random (x, y) at height max(H, z_top + 2 r_p), z_top the top of the packing (Population::packed_top),
 // at least a skin away from every particle, including those in the air (up to 100 draws of (x, y); then above the
 // highest particle, in the air or not).
-void Deposition::release_next() {
+// The top (z + r) of the packing that a release must clear (docs/deposition.md, "Release"): the sleepers and the
+// active particles joined to the floor or to a sleeper through contacts (the contact table: touching or in a JKR
+// neck). A particle in the air — a rebound integrated step by step when analytic flights are off, or a pair of
+// rebounds that met and stuck — is no more part of the packing than a flight is; the release keeps clear of it by
+// its clearance instead.
+double Deposition::packed_top() const {
+  const core::ParticleStore& p = pop_.p;
+  const auto n = static_cast<std::uint32_t>(p.size());
+  std::vector<std::uint32_t> parent(n);
+  for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
+  auto find = [&](std::uint32_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const auto& [key, rec] : pass_.table().pairs) {
+    (void)rec;
+    const auto i = static_cast<std::uint32_t>(key >> 32), j = static_cast<std::uint32_t>(key & 0xffffffffu);
+    parent[find(i)] = find(j);
+  }
+  std::vector<char> grounded(n, 0);
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (p.state[i] == State::sleeping || (p.state[i] == State::active && pass_.table().floor[i].history.in_contact))
+      grounded[find(i)] = 1;
+  double top = pop_.top_sleeping;
+  for (std::uint32_t i : pop_.active)
+    if (grounded[find(i)]) top = std::max(top, p.x[i].z() + p.radius[i]);
+  return top;
+}
+
+bool Deposition::release_next() {
   core::ParticleStore& p = pop_.p;
-  const auto i = static_cast<std::uint32_t>(next_release_++);
+  const auto i = static_cast<std::uint32_t>(next_release_);
   std::uniform_real_distribution<double> u(0.0, box_.L);
   const double r = p.radius[i];
   const double skin = pass_.skin();
-  const double z = std::max(cfg_.deposition.release_height,
-                            pop_.packed_top([&](std::uint32_t k) { return pass_.contacts_of(k); }) + 2.0 * r);
+  const double z = std::max(cfg_.deposition.release_height, packed_top() + 2.0 * r);
   auto clear_of_others = [&](const Vec3& x) {
     for (std::uint32_t k = 0; k < p.size(); ++k) {
       if (k == i || p.state[k] == State::pending) continue;
@@ -168,9 +198,21 @@ void Deposition::release_next() {
   };
   Vec3 x(u(rng_), u(rng_), z);
   for (int attempt = 1; attempt < 100 && !clear_of_others(x); ++attempt) x = Vec3(u(rng_), u(rng_), z);
-  // No clear (x, y) at that height (a crowd of rebounds around it): above everything, flights and particles.
-  if (!clear_of_others(x))
-    x.z() = std::max({z, flights_.top_of_flights(p, time_, r), pop_.packing_top(-1) + r + skin});
+  // No clear (x, y) at that height (a crowd of rebounds around it): above everything, flights and particles — or,
+  // under a lid that leaves no room above them, not now: the inlet is blocked, and the release is tried again at
+  // the next step.
+  if (!clear_of_others(x)) {
+    const double above = std::max({z, flights_.top_of_flights(p, time_, r), pop_.packing_top(-1) + r + skin});
+    if (above + r + skin <= pass_.lid())
+      x.z() = above;
+    else if (z + r + skin <= pass_.lid())
+      return false;
+  }
+  if (x.z() + r + skin > pass_.lid())
+    throw NumericalError("deposition.lid_height: the packing has grown to the lid (release " + std::to_string(i) +
+                         " at z = " + check::format_value(x.z()) + " m, t = " + check::format_value(time_) +
+                         " s); raise the lid above the packing's height + 3 r_p");
+  ++next_release_;
   p.x[i] = x;
   p.v[i] = Vec3(0.0, 0.0, -cfg_.deposition.velocity);
   p.w[i] = Vec3::Zero();
@@ -188,6 +230,7 @@ void Deposition::release_next() {
     pop_.grid.insert(i, p.x[i]);
   }
   quiet_all_ = 0.0;
+  return true;
 }
 
 bool Deposition::run(const std::function<void(const Progress&)>& progress,
@@ -204,14 +247,15 @@ bool Deposition::run(const std::function<void(const Progress&)>& progress,
 
   // A release boundary: checkpoint if due, then rebuild the derived state canonically, then release.
   auto release = [&] {
-    flights_.land_all_rigid(pop_, pass_, ledger_, stats_, time_);  // (stream mode; sequential releases wait for every flight to end)
+    flights_.land_all_rigid(pop_, pass_, ledger_, stats_,
+                            time_);  // (stream mode; sequential releases wait for every flight to end)
     if (checkpoint && cfg_.run.checkpoint_interval > 0.0 &&
         seconds_since(last_checkpoint) >= cfg_.run.checkpoint_interval) {
       checkpoint(*this);
       last_checkpoint = clock::now();
     }
     rebuild_all();
-    release_next();
+    return release_next();
   };
 
   rebuild_all();
@@ -220,7 +264,7 @@ bool Deposition::run(const std::function<void(const Progress&)>& progress,
   while (true) {
     if (stream) {
       while (next_release_ < N && next_release_time_ <= time_ + 0.5 * dt_) {
-        release();
+        if (!release()) break;  // blocked under the lid: again at the next step
         next_release_time_ = static_cast<double>(next_release_) * cfg_.deposition.release_period;
       }
       if (next_release_ >= N && quiescent()) {
@@ -232,7 +276,9 @@ bool Deposition::run(const std::function<void(const Progress&)>& progress,
         converged_ = true;
         break;
       }
-      release();
+      if (!release())  // a quiescent scene has nothing in the air at the release height
+        throw NumericalError("internal: no room for release " + std::to_string(next_release_) +
+                             " at t = " + check::format_value(time_) + " s in a quiescent scene");
     }
     if (time_ > cfg_.run.max_time || time_ > stop_time_) {
       stopped_by_ = time_ > stop_time_ ? Stop::stop_time : Stop::max_time;
@@ -245,8 +291,8 @@ bool Deposition::run(const std::function<void(const Progress&)>& progress,
       double t_next = stream && next_release_ < N ? next_release_time_ : inf;
       t_next = std::min(t_next, flights_.next_due());
       if (!std::isfinite(t_next) && flights_.none())
-        throw NumericalError("internal: nothing active, in flight or due for release at t = " +
-                             check::format_value(time_) + " s");
+        throw NumericalError(
+            "internal: nothing active, in flight or due for release at t = " + check::format_value(time_) + " s");
       auto jump_to = [&](double t) {
         stats_.time_jumps += static_cast<std::int64_t>((t - time_) / dt_);
         stats_.time_jumped += t - time_;
@@ -287,8 +333,8 @@ void Deposition::step() {
   }
   if (!pop_.lists_stale && pass_.stale(p, pop_.active, box_)) pop_.lists_stale = true;
   if (pop_.lists_stale) build_lists();
-  core::ForceEvents& ev = pass_.evaluate(p, pop_.active, box_, {dt_, g_vec_, sleep_.rule().wake_force, time_, stats_.steps},
-                                        ledger_);
+  core::ForceEvents& ev =
+      pass_.evaluate(p, pop_.active, box_, {dt_, g_vec_, sleep_.rule().wake_force, time_, stats_.steps}, ledger_);
   for (std::uint32_t i : ev.disturbed) p.quiet_time[i] = 0.0;
   stats_.pair_checks += ev.pair_checks;
   stats_.contact_evaluations += ev.evaluations;
@@ -314,8 +360,10 @@ void Deposition::settle(std::vector<std::pair<std::uint32_t, core::WakeCause>>& 
     sleep_.update_quiet(p, i, dt_);
     if (p.quiet_time[i] == 0.0) all_quiet = false;
     const std::uint32_t touching = pass_.contacts_of(i);
-    if (sleep_on && sleep_.ripe(p, i) && touching > 0) asleep.push_back(i);
-    else if (touching == 0) off.push_back(i);
+    if (sleep_on && sleep_.ripe(p, i) && touching > 0)
+      asleep.push_back(i);
+    else if (touching == 0)
+      off.push_back(i);
   }
   quiet_all_ = all_quiet ? quiet_all_ + dt_ : 0.0;
   // (each room is called only when it has something to do: most steps of a settling packing change nothing)
@@ -330,8 +378,8 @@ void Deposition::check_health(std::uint32_t i) const {
   const core::ParticleStore& p = pop_.p;
   if (p.x[i].allFinite() && p.v[i].allFinite() && p.w[i].allFinite()) return;
   std::ostringstream os;
-  os << "particle " << i << " has a non-finite state at t = " << time_ << " s (step " << stats_.steps
-     << "): x = (" << p.x[i].transpose() << "), v = (" << p.v[i].transpose() << ")";
+  os << "particle " << i << " has a non-finite state at t = " << time_ << " s (step " << stats_.steps << "): x = ("
+     << p.x[i].transpose() << "), v = (" << p.v[i].transpose() << ")";
   throw NumericalError(os.str());
 }
 

@@ -96,7 +96,8 @@ class Deposition {
   struct Setup;
   Deposition(const SceneConfig& cfg, const Setup& s);
 
-  void release_next();
+  bool release_next();  // false: no room under the lid now (nothing released)
+  double packed_top() const;
   void rebuild_all();  // canonical: grid, lists, flight schedules from the primary state
   void build_lists();
   bool quiescent() const;

@@ -1,6 +1,6 @@
 // Small depositions: physical sanity, determinism, checkpoint/resume equivalence, the skips against full runs.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -75,8 +75,7 @@ TEST_CASE("a run resumed from a checkpoint ends bit-identical to an uninterrupte
         d.save(ckpt);
         if (++calls == 12) throw Stop{};
       });
-    } catch (const Stop&) {
-    }
+    } catch (const Stop&) {}
     CHECK(part.released() == 11);
   }
   Deposition resumed(cfg);
@@ -94,7 +93,8 @@ TEST_CASE("a run resumed from a checkpoint ends bit-identical to an uninterrupte
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("the a(delta) solvers: Newton from the previous root and the closed form give the same sticking packing", "[deposition]") {
+TEST_CASE("the a(delta) solvers: Newton from the previous root and the closed form give the same sticking packing",
+          "[deposition]") {
   // Case a: every impact sticks, so the rounding-level difference of the two solvers (<= 4.4e-16 in a) does not
   // grow into another path (at N = 1000: phi equal to 3e-10, the same steps).
   SceneConfig newton = small_scene(30), closed = small_scene(30);
@@ -111,7 +111,8 @@ TEST_CASE("the a(delta) solvers: Newton from the previous root and the closed fo
   CHECK(worst > 0.0);    // (the two are different arithmetic)
 }
 
-TEST_CASE("wake statistics: every wake-up has one cause, and each is counted once more when it sleeps", "[deposition]") {
+TEST_CASE("wake statistics: every wake-up has one cause, and each is counted once more when it sleeps",
+          "[deposition]") {
   // Ad = 0.004 corner (1 um, 10 m/s, w = 1 mJ/m^2): impacts wake the packing.
   SceneConfig cfg;
   cfg.deposition.count = 20;
@@ -176,9 +177,9 @@ TEST_CASE("a stream release clears the packing, not a rebound in the air", "[dep
       CHECK(p.x[0].z() > 20.0 * c.particle.radius);
       // On its free fall since its release (at the step nearest the release time: within a step's fall).
       const double tau = d.time() - c.deposition.release_period;
-      CHECK(p.x[1].z() == Approx(c.deposition.release_height - c.deposition.velocity * tau -
-                                 0.5 * c.deposition.gravity * tau * tau)
-                              .margin(c.deposition.velocity * d.time_step()));
+      CHECK(p.x[1].z() ==
+            Approx(c.deposition.release_height - c.deposition.velocity * tau - 0.5 * c.deposition.gravity * tau * tau)
+                .margin(c.deposition.velocity * d.time_step()));
     }
   }
 }
@@ -217,6 +218,62 @@ TEST_CASE("a crowded release goes above every particle in the air, flight or not
       CHECK(closest >= 2.0 * c.particle.radius);
     }
   }
+}
+
+// The lid (deposition.lid_height) mirrors a rebound: frictionless, elastic and without adhesion, it sends a particle
+// back down with the speed it arrived with. r_p = 50 µm released at U0 = 1 m/s from H = 4 r_p rebounds off the floor
+// at ~0.48 m/s, which would take it ~1.2 cm up; under a lid at 20 r_p it turns there instead. Followed step by step
+// (flights off): it goes no deeper into the lid than a Hertz contact at that speed allows, its vertical speed after
+// the lid equals the one before to the integration error, and it comes to rest sooner than without the lid; with
+// the flights on (the flight stopped short of the lid and the contact integrated) it comes to rest at the same time.
+TEST_CASE("a lid mirrors a rebound elastically, with the flights on or off", "[deposition][lid]") {
+  auto scene = [](bool flights, double lid) {
+    SceneConfig c;
+    c.particle.radius = 5e-5;
+    c.deposition.velocity = 1.0;
+    c.material.work_of_adhesion = 1e-4;
+    c.deposition.count = 1;
+    c.deposition.box_length = 10.0 * c.particle.radius;
+    c.deposition.release_height = 4.0 * c.particle.radius;
+    c.deposition.mode = "stream";
+    c.deposition.lid_height = lid;
+    c.run.analytic_flight = flights;
+    resolve(c);
+    return c;
+  };
+  const double r = 5e-5, lid = 20.0 * r;
+  Deposition d(scene(false, lid));
+  double z_max = 0.0, vz_up = 0.0, vz_down = 0.0;
+  for (double t = 1e-5; t < 0.012 && !d.converged(); t += 1e-5) {
+    d.stop_at(t);
+    d.run();
+    const auto& p = d.particles();
+    z_max = std::max(z_max, p.x[0].z());
+    if (p.x[0].z() > 15.0 * r && p.x[0].z() < lid - 2.0 * r) {  // the first way up to the lid and back
+      if (p.v[0].z() > 0.0 && vz_down == 0.0)
+        vz_up = p.v[0].z();
+      else if (p.v[0].z() < 0.0 && vz_up > 0.0 && vz_down == 0.0)
+        vz_down = p.v[0].z();
+    }
+  }
+  REQUIRE(vz_up > 0.1);
+  REQUIRE(vz_down < 0.0);
+  CHECK(z_max + r > lid);  // it reached the lid
+  // and only as deep as a Hertz impact at ~0.45 m/s goes: δ_max = (15 m v²/(16 E* sqrt(r)))^(2/5) ≈ 0.04 r_p.
+  CHECK(z_max + r - lid < 0.05 * r);
+  // The last sample up and the first down lie at heights within a few 1e-5 s of flight of each other, where gravity
+  // changes the speed by g·Δz/v: a few mm/s. An inelastic lid (e = 0.5) would halve it.
+  CHECK(std::abs(vz_down + vz_up) < 0.01 * vz_up);
+  Deposition off(scene(false, lid)), on(scene(true, lid)), open_box(scene(true, 0.0));
+  REQUIRE(off.run());
+  REQUIRE(on.run());
+  REQUIRE(open_box.run());
+  CHECK(on.time() == Approx(off.time()).epsilon(0.02));
+  CHECK(open_box.time() > 2.0 * on.time());  // 0.20 s against 0.06 s
+  // A lid that leaves no room for a release under it is refused (H + r_p (1 + skin) = 5.025 r_p here).
+  CHECK_THROWS_AS(scene(false, 5.0 * r), InputError);
+  CHECK_NOTHROW(scene(false, 5.1 * r));
+  CHECK_THROWS_AS(scene(false, -1.0), InputError);
 }
 
 // A jump over a time with nothing to integrate stops at the stop time, not at the next event past it: the first
@@ -289,7 +346,8 @@ TEST_CASE("run.sleep_periods sets the automatic quiet time in slowest ringing pe
   CHECK(c.stats().particle_steps < a.stats().particle_steps);  // shorter quiet time, fewer steps before sleeping
 }
 
-TEST_CASE("similar scenes give the same packing in units of r_p: Ad, omega/(E R), the weight number and dU kept", "[deposition][similarity]") {
+TEST_CASE("similar scenes give the same packing in units of r_p: Ad, omega/(E R), the weight number and dU kept",
+          "[deposition][similarity]") {
   // Case e's Ad = 0.96 at two sizes (docs/deposition.md, "Gravity and the 50 um packings"): r_p = 10 um at
   // U0 = 1.118 m/s, E = 1e8 Pa, g = 9.81 m/s², against r_p x 5 with U0 / sqrt(5) (Ad = omega/(2 rho U0² R) kept), E / 5
   // (omega/(E R) kept) and g / 25 (the weight over the rolling yield, rho g r_p² / (omega theta_crit), and
@@ -307,7 +365,7 @@ TEST_CASE("similar scenes give the same packing in units of r_p: Ad, omega/(E R)
   big.deposition.gravity = 9.81 / 25.0;
   for (auto* c : {&small, &big}) {
     c->material.work_of_adhesion = 0.03;
-    c->deposition.box_length = 0.0;  // 20 r_p
+    c->deposition.box_length = 0.0;      // 20 r_p
     c->deposition.release_height = 0.0;  // 4 L
     c->run.max_time = 0.0;
     resolve(*c);
