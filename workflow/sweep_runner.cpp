@@ -114,8 +114,12 @@ void print_table(const SweepPlan& plan, const fs::path& out) {
     std::printf("%-5s %-8s %5lld", case_folder(r["index"].get<int>()).c_str(),
                 r["label"].get<std::string>().c_str(), static_cast<long long>(r["seed"].get<std::int64_t>()));
     for (const auto& k : plan.varied_keys) std::printf(" %24s", r[k].get<std::string>().c_str());
-    std::printf(" %9.3g %7.4f %6.3f %8.1f\n", r.value("adhesion_parameter", 0.0), r.value("volume_fraction", 0.0),
-                r.value("coordination_number", 0.0), r.value("wall_time_s", 0.0));
+    // A case stopped before anything landed has no packing: its φ and Z are null in the merged row (shown as nan).
+    auto number = [&](const char* k) {
+      return r.contains(k) && r[k].is_number() ? r[k].get<double>() : std::numeric_limits<double>::quiet_NaN();
+    };
+    std::printf(" %9.3g %7.4f %6.3f %8.1f\n", number("adhesion_parameter"), number("volume_fraction"),
+                number("coordination_number"), number("wall_time_s"));
   }
 }
 
