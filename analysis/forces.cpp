@@ -37,12 +37,18 @@ double integrand(double f, void* data) {
   const double lf = std::log(f);
   const double w = std::exp(q->theta * lf - q->rate * f - q->shift);
   switch (q->which) {
-    case 0: return w;
-    case 1: return w * lf;
-    case 2: return w * f;
-    case 3: return w * lf * lf;
-    case 4: return w * f * lf;
-    default: return w * f * f;
+    case 0:
+      return w;
+    case 1:
+      return w * lf;
+    case 2:
+      return w * f;
+    case 3:
+      return w * lf * lf;
+    case 4:
+      return w * f * lf;
+    default:
+      return w * f * f;
   }
 }
 
@@ -74,8 +80,10 @@ Moments moments(double theta, double rate, double lo, double hi, GslWorkspace& w
     Integrand q{theta, rate, shift, k};
     gsl_function fn{integrand, &q};
     double err = 0.0;
-    const int status = infinite ? gsl_integration_qagiu(&fn, lo, 0.0, 1e-11, GslWorkspace::limit, ws.w, &I[static_cast<std::size_t>(k)], &err)
-                                : gsl_integration_qags(&fn, lo, hi, 0.0, 1e-11, GslWorkspace::limit, ws.w, &I[static_cast<std::size_t>(k)], &err);
+    const int status = infinite ? gsl_integration_qagiu(&fn, lo, 0.0, 1e-11, GslWorkspace::limit, ws.w,
+                                                        &I[static_cast<std::size_t>(k)], &err)
+                                : gsl_integration_qags(&fn, lo, hi, 0.0, 1e-11, GslWorkspace::limit, ws.w,
+                                                       &I[static_cast<std::size_t>(k)], &err);
     if (status != GSL_SUCCESS && status != GSL_EROUND) return m;
   }
   if (!(I[0] > 0.0)) return m;
@@ -159,6 +167,11 @@ Histogram log_histogram(const std::vector<double>& x, int per_decade) {
     h.error.push_back(std::sqrt(static_cast<double>(h.count[b])) / (n * (hi - lo)));
   }
   return h;
+}
+
+double fit_density(const GammaFit& g, double f) {
+  if (!g.ok || f < g.lo || f > g.hi || f <= 0.0) return 0.0;
+  return g.fraction * std::exp(g.theta * std::log(f) - g.rate * f - g.log_norm);
 }
 
 GammaFit fit_truncated_gamma(const std::vector<double>& x, double lo, double hi, std::optional<double> fix_theta,
@@ -288,8 +301,8 @@ ForceAnalysis analyse_forces(const Packing& p, const ForceOptions& o) {
   if (o.per_decade <= 0) throw InputError("force_bins_per_decade", "must be > 0, got " + std::to_string(o.per_decade));
   for (const auto* r : {&o.small, &o.large})
     if (*r && (!((*r)->lo >= 0.0) || !((*r)->hi > (*r)->lo)))
-      throw InputError("fit_range", "must be LO,HI with 0 <= LO < HI (units of the mean force), got " +
-                                        fmt((*r)->lo) + "," + fmt((*r)->hi));
+      throw InputError("fit_range", "must be LO,HI with 0 <= LO < HI (units of the mean force), got " + fmt((*r)->lo) +
+                                        "," + fmt((*r)->hi));
   ForceAnalysis a;
   if (!p.contacts) {
     a.note = "no contact list in the input (force analysis needs packing.h5)";

@@ -57,11 +57,15 @@ struct GammaFit {
   double rate = 0.0, rate_error = 0.0;
   double correlation = 0.0;  // of (θ, rate), 0 when one of them is fixed
   double lo = 0.0, hi = 0.0;
-  std::size_t samples = 0;   // samples inside the range
-  double fraction = 0.0;     // samples / all samples given: the weight of the range in the full P(f)
-  double log_norm = 0.0;     // ln ∫ f^θ e^{-rate f} df over the range: P(f) = fraction·f^θ e^{-rate f - log_norm}
-  std::string note;          // why not ok
+  std::size_t samples = 0;  // samples inside the range
+  double fraction = 0.0;    // samples / all samples given: the weight of the range in the full P(f)
+  double log_norm = 0.0;    // ln ∫ f^θ e^{-rate f} df over the range: P(f) = fraction·f^θ e^{-rate f - log_norm}
+  std::string note;         // why not ok
 };
+// The fitted density at f inside the fit's range, P(f) = fraction·f^θ e^{-rate f - log_norm} (normalised over all
+// the samples, like the histograms'); 0 outside it.
+double fit_density(const GammaFit& g, double f);
+
 // Uses the samples inside [lo, hi] (and > 0 when lo = 0). fix_theta / fix_rate hold a parameter at the given
 // value (the "pure" fits).
 GammaFit fit_truncated_gamma(const std::vector<double>& x, double lo, double hi,
@@ -106,9 +110,9 @@ struct ForceOptions {
 };
 
 struct ForceAnalysis {
-  bool available = false;       // the packing has a contact list with particle–particle contacts
+  bool available = false;  // the packing has a contact list with particle–particle contacts
   std::string note;
-  std::size_t contacts = 0;     // samples used
+  std::size_t contacts = 0;          // samples used
   double attractive_fraction = 0.0;  // of the signed normal forces (paper sign > 0)
   ForceDistribution signed_normal, normal, tangential;
 };

@@ -681,16 +681,7 @@ void fig_unsigned_forces(Context& cx, const fs::path& dir) {
   // Each case's two fits drawn over their ranges (P(f) = fraction·f^θ e^{-βf - ln norm}, analysis/forces.hpp; the
   // large-force range runs to the largest force, drawn to f = 20), and the paper's exponents as black guides
   // through case a's fits: f^θ at the top of its small-force range, e^{-βf} at the foot of its large-force range.
-  auto fit_curve = [](const analysis::GammaFit& g) {
-    std::ostringstream e;
-    e.precision(10);
-    e << "(x >= " << g.lo << " && x <= " << (std::isfinite(g.hi) ? g.hi : 20.0) << " ? " << g.fraction << " * x**("
-      << g.theta << ") * exp(-(" << g.rate << ") * x - (" << g.log_norm << ")) : NaN)";
-    return e.str();
-  };
-  auto fit_at = [](const analysis::GammaFit& g, double f) {
-    return g.fraction * std::pow(f, g.theta) * std::exp(-g.rate * f - g.log_norm);
-  };
+  constexpr double f_drawn = 20.0;  // the open large-force range drawn up to here
   std::ostringstream gp;
   gp << "set multiplot layout 1,2 title \"Fig. 8: P(f) of the unsigned contact forces (first seed) with the tail fits "
         "P ∝ f^{θ} (small f) and P ∝ exp(-βf) (large f): dashed ours, black the paper's exponents\" font ',10'\n"
@@ -709,7 +700,8 @@ void fig_unsigned_forces(Context& cx, const fs::path& dir) {
          << label << "' && strcol(2) eq '" << kind << "') ? $3 : NaN):($4 > 0 ? $4 : NaN) with points pt 7 ps 0.6 lc "
          << k << " title '" << cs.key(label) << "'";
       for (const auto* g : {&d.fits.small, &d.fits.large})
-        if (g->ok) gp << ", " << fit_curve(*g) << " with lines dt 2 lw 1.5 lc " << k << " notitle";
+        if (g->ok)
+          gp << ", " << workflow::gnuplot_fit_density(*g, f_drawn) << " with lines dt 2 lw 1.5 lc " << k << " notitle";
     }
     if (!cs.labels.empty()) {
       const auto& fa = cs.runs.at(cs.labels.front()).front().forces;
@@ -719,11 +711,12 @@ void fig_unsigned_forces(Context& cx, const fs::path& dir) {
       const auto& sm = d.fits.small;
       const auto& lg = d.fits.large;
       if (sm.ok)
-        gp << ", (x >= " << sm.lo << " && x <= " << sm.hi << " ? " << fit_at(sm, sm.hi) << " * (x / " << sm.hi << ")**"
-           << theta << " : NaN) with lines lw 2 lc 'black' title 'paper θ = " << theta << "'";
+        gp << ", (x >= " << sm.lo << " && x <= " << sm.hi << " ? " << analysis::fit_density(sm, sm.hi) << " * (x / "
+           << sm.hi << ")**" << theta << " : NaN) with lines lw 2 lc 'black' title 'paper θ = " << theta << "'";
       if (lg.ok)
-        gp << ", (x >= " << lg.lo << " && x <= 20 ? " << fit_at(lg, lg.lo) << " * exp(-" << beta << " * (x - " << lg.lo
-           << ")) : NaN) with lines lw 2 dt 4 lc 'black' title 'paper β = " << beta << "'";
+        gp << ", (x >= " << lg.lo << " && x <= " << f_drawn << " ? " << analysis::fit_density(lg, lg.lo) << " * exp(-"
+           << beta << " * (x - " << lg.lo << ")) : NaN) with lines lw 2 dt 4 lc 'black' title 'paper β = " << beta
+           << "'";
     }
     gp << "\n";
   }

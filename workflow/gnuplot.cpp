@@ -1,6 +1,8 @@
 #include "workflow/gnuplot.hpp"
 
+#include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 #include "dem/io/atomic_file.hpp"
 
@@ -37,6 +39,14 @@ bool run_gnuplot(const std::filesystem::path& png, const std::string& script,
       fs::remove(tmp, ec);
   }
   return ok;
+}
+
+std::string gnuplot_fit_density(const analysis::GammaFit& g, double hi_open) {
+  std::ostringstream e;
+  e.precision(10);
+  e << "(x >= " << g.lo << " && x <= " << (std::isfinite(g.hi) ? g.hi : hi_open) << " ? " << g.fraction << " * exp(("
+    << g.theta << ") * log(x) - (" << g.rate << ") * x - (" << g.log_norm << ")) : NaN)";
+  return e.str();
 }
 
 }  // namespace adem::workflow

@@ -6,9 +6,14 @@
 #include <map>
 #include <string>
 
+#include "analysis/forces.hpp"
+
 namespace adem::workflow {
 
 bool gnuplot_available();
+// A tail fit's density (analysis::fit_density) as a gnuplot expression in x, NaN outside its range; an open range
+// is drawn up to x = hi_open.
+std::string gnuplot_fit_density(const analysis::GammaFit& g, double hi_open);
 // Writes `script` to <png without extension>.gp and runs gnuplot on it in the PNG's folder; returns true if the
 // PNG was made. The PNG is written to a temporary name given as `outfile` and renamed into place. `outputs` are
 // other files the script writes (variable -> its file, e.g. svgfile -> NAME.svg): each defaults to its name in the

@@ -99,7 +99,8 @@ std::string q(const fs::path& p) { return "\"" + p.string() + "\""; }
 
 std::string gp_header(const std::string& title, const std::string& xlabel, const std::string& ylabel) {
   return "set terminal pngcairo size 900,620 font \",12\"\nset output outfile\nset datafile separator \",\"\n"
-         "set title \"" + title + "\" noenhanced\nset xlabel \"" + xlabel + "\"\nset ylabel \"" + ylabel +
+         "set title \"" +
+         title + "\" noenhanced\nset xlabel \"" + xlabel + "\"\nset ylabel \"" + ylabel +
          "\"\nset grid\nset key top right\nset samples 600\n";
 }
 
@@ -125,7 +126,8 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
     if (c.normal_fit.ok) {
       const auto& f = c.normal_fit;
       s += ", " + num(f.amplitude) + "*exp(-(x-" + num(f.mean) + ")**2/(2*" + num(f.variance) + "))/sqrt(2*pi*" +
-           num(f.variance) + ") with lines lw 2 lc rgb \"#d62728\" title sprintf(\"normal fit: mean %.3f, variance %.3f\", " +
+           num(f.variance) +
+           ") with lines lw 2 lc rgb \"#d62728\" title sprintf(\"normal fit: mean %.3f, variance %.3f\", " +
            num(f.mean) + ", " + num(f.variance) + ")";
     }
     s += "\n";
@@ -141,7 +143,8 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
     // Marks at the distances the paper discusses: contact d, √3 d (edge-sharing triangles), 2 d (chains).
     for (const double m : {1.0, std::sqrt(3.0), 2.0})
       s += "set arrow from " + num(m) + ",graph 0 to " + num(m) + ",graph 1 nohead dt 3 lc rgb \"gray50\"\n";
-    s += "plot " + q("gr.csv") + " every ::1 using 2:3 with steps lw 2 lc rgb \"#1f77b4\" title \"g(r)\", "
+    s += "plot " + q("gr.csv") +
+         " every ::1 using 2:3 with steps lw 2 lc rgb \"#1f77b4\" title \"g(r)\", "
          "1 with lines dt 2 lc rgb \"gray40\" title \"g = 1\"\n";
     if (workflow::run_gnuplot(dir / "gr.png", s)) made.push_back("gr.png");
   }
@@ -153,9 +156,7 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
     std::string plot = "plot ";
     auto fit_curve = [&](const an::GammaFit& f, const std::string& title, const char* colour, const char* dash) {
       if (!f.ok) return;
-      const std::string hi = std::isfinite(f.hi) ? num(f.hi) : "1e300";
-      plot += ", (x >= " + num(f.lo) + " && x <= " + hi + ") ? " + num(f.fraction) + "*exp(" + num(f.theta) + "*log(x) - " +
-              num(f.rate) + "*x - " + num(f.log_norm) + ") : 1/0 with lines lw 2 dt " + dash + " lc rgb \"" + colour +
+      plot += ", " + workflow::gnuplot_fit_density(f, 1e300) + " with lines lw 2 dt " + dash + " lc rgb \"" + colour +
               "\" title \"" + title + "\"";
     };
     bool first = true;
@@ -183,7 +184,8 @@ std::vector<std::string> packing_plots(const an::PackingAnalysis& a, const fs::p
                                   num(std::round(a.forces.attractive_fraction * 1e3) / 1e3),
                               "f_n / <|f_n|>", "P(f_n)");
     s += "set style fill solid 0.45 border -1\nset logscale y\n";
-    s += "plot " + q("pf_signed_lin.csv") + " every ::1 using 3:($5 > 0 ? $5 : 1/0):($2-$1) with boxes lc rgb \"#9467bd\" title \"signed normal force\"\n";
+    s += "plot " + q("pf_signed_lin.csv") +
+         " every ::1 using 3:($5 > 0 ? $5 : 1/0):($2-$1) with boxes lc rgb \"#9467bd\" title \"signed normal force\"\n";
     if (workflow::run_gnuplot(dir / "pf_signed.png", s)) made.push_back("pf_signed.png");
   }
   return made;
@@ -195,20 +197,22 @@ bool profile_plot(const an::PackingAnalysis& a, const fs::path& dir) {
   const an::ProfileAnalysis& p = a.profile;
   const double d = a.diameter;
   const std::string bins = num(std::round(p.profile.bin_width / d * 1e3) / 1e3);
-  std::string s =
-                  gp_header(a.label + ": phi(z) and Z(z), bins of " + bins + " d", "z / d", "volume fraction phi(z)");
+  std::string s = gp_header(a.label + ": phi(z) and Z(z), bins of " + bins + " d", "z / d", "volume fraction phi(z)");
   s += "set terminal pngcairo size 1000,700 font \",12\"\nset key below maxcols 3\n"
-       "set y2label \"coordination Z(z)\"\nset ytics nomirror\nset y2tics\nset yrange [0:*]\nset y2range [0:*]\nset xrange [0:" + num(p.profile.height / d) + "]\n";
-  std::string plot = "plot \"profile.csv\" every ::1 using 2:6 with histeps lw 2 lc rgb \"black\" title \"phi(z)\", "
-                     "\"\" every ::1 using 2:($8 > 0 ? $7 : 1/0) axes x1y2 with points pt 7 ps 0.6 lc rgb \"gray50\" "
-                     "title \"Z(z) (centres in the bin)\"";
+       "set y2label \"coordination Z(z)\"\nset ytics nomirror\nset y2tics\nset yrange [0:*]\nset y2range [0:*]\nset "
+       "xrange [0:" +
+       num(p.profile.height / d) + "]\n";
+  std::string plot =
+      "plot \"profile.csv\" every ::1 using 2:6 with histeps lw 2 lc rgb \"black\" title \"phi(z)\", "
+      "\"\" every ::1 using 2:($8 > 0 ? $7 : 1/0) axes x1y2 with points pt 7 ps 0.6 lc rgb \"gray50\" "
+      "title \"Z(z) (centres in the bin)\"";
   const an::Plateau& pl = p.plateau;
   if (pl.found) {
     s += "set object 1 rect from " + num(pl.extent.lo / d) + ",graph 0 to " + num(pl.extent.hi / d) +
          ",graph 1 fc rgb \"#2ca02c\" fs transparent solid 0.15 noborder behind\n";
     plot += ", (x >= " + num(pl.extent.lo / d) + " && x <= " + num(pl.extent.hi / d) + ") ? " + num(pl.phi) +
-            " : 1/0 with lines lw 3 lc rgb \"#2ca02c\" title sprintf(\"bulk plateau: phi = %.3f\", " +
-            num(pl.phi) + ")";
+            " : 1/0 with lines lw 3 lc rgb \"#2ca02c\" title sprintf(\"bulk plateau: phi = %.3f\", " + num(pl.phi) +
+            ")";
   }
   // The slab bounds of the h readings: verticals, one colour and dash per reading (surface and equivalent
   // often nearly coincide).
@@ -254,7 +258,8 @@ std::vector<std::string> ensemble_plots(const an::PhiFit& phi, const an::ZFit& z
       s += ", (x >= " + num(std::max(eo.z_range.lo, 1e-300)) + ") ? " + num(z.a) + " - " + num(z.b) +
            "*log10(x) : 1/0 with lines lw 2 lc rgb \"#d62728\" title sprintf(\"fit: a = %.3f, b = %.3f\", " + num(z.a) +
            ", " + num(z.b) + ")";
-    s += ", (x >= 1) ? 3.915 - 1.113*log10(x) : 1/0 with lines dt 2 lc rgb \"gray40\" title \"paper: 3.915 - 1.113 log10 Ad\"\n";
+    s += ", (x >= 1) ? 3.915 - 1.113*log10(x) : 1/0 with lines dt 2 lc rgb \"gray40\" title \"paper: 3.915 - 1.113 "
+         "log10 Ad\"\n";
     if (workflow::run_gnuplot(dir / "ensemble_z.png", s)) made.push_back("ensemble_z.png");
   }
   return made;
@@ -302,7 +307,8 @@ void run_analyze(const AnalyzeOptions& o) {
   } else {
     char* end = nullptr;
     const double v = std::strtod(o.phi_rcp.c_str(), &end);
-    if (end != o.phi_rcp.c_str() + o.phi_rcp.size()) throw InputError("phi_rcp", "must be a number or 'free', got '" + o.phi_rcp + "'");
+    if (end != o.phi_rcp.c_str() + o.phi_rcp.size())
+      throw InputError("phi_rcp", "must be a number or 'free', got '" + o.phi_rcp + "'");
     check::in_range("phi_rcp", v, 0.0, 1.0, true, true);
     eo.phi_rcp = v;
   }
@@ -394,7 +400,8 @@ void run_analyze(const AnalyzeOptions& o) {
                            {"coordination_number", r.coordination},
                            {"regime", an::to_string(an::regime(r.adhesion))}});
     e["phi_fit"] = an::to_json(phi_fit);
-    e["phi_fit"]["ad_range"] = {eo.phi_range.lo, std::isfinite(eo.phi_range.hi) ? json(eo.phi_range.hi) : json(nullptr)};
+    e["phi_fit"]["ad_range"] = {eo.phi_range.lo,
+                                std::isfinite(eo.phi_range.hi) ? json(eo.phi_range.hi) : json(nullptr)};
     e["z_fit"] = an::to_json(z_fit);
     e["z_fit"]["ad_range"] = {eo.z_range.lo, std::isfinite(eo.z_range.hi) ? json(eo.z_range.hi) : json(nullptr)};
     io::write_text_atomically(dir / "ensemble.csv", an::ensemble_csv(runs));
@@ -418,7 +425,9 @@ void run_analyze(const AnalyzeOptions& o) {
   }
   if (ensemble) std::cout << (packings.empty() ? "" : "\n") << an::ensemble_table(runs, phi_fit, z_fit);
   std::cout << "wrote " << (dir / "analysis.json").string()
-            << (o.no_plots ? " and the CSV tables" : workflow::gnuplot_available() ? ", CSV tables and PNG plots" : " and CSV tables (gnuplot missing: .gp scripts only)")
+            << (o.no_plots                      ? " and the CSV tables"
+                : workflow::gnuplot_available() ? ", CSV tables and PNG plots"
+                                                : " and CSV tables (gnuplot missing: .gp scripts only)")
             << "\n";
 }
 
@@ -428,9 +437,10 @@ void register_analyze(CLI::App& app) {
       "analyze",
       "Packing analysis: phi (four readings of the slab), phi(z) and Z(z) profiles, Z, P(Z), g(r), contact "
       "network, force distributions; ensemble fits phi(Ad), Z(Ad)");
-  c->add_option("files", o->files,
-                "Packings (packing.h5, CSV, XYZ, LAMMPS dump custom) and/or run summaries (JSON); several files with Ad "
-                "give the ensemble fits")
+  c->add_option(
+       "files", o->files,
+       "Packings (packing.h5, CSV, XYZ, LAMMPS dump custom) and/or run summaries (JSON); several files with Ad "
+       "give the ensemble fits")
       ->required();
   c->add_option("--out", o->out, "Output directory (analysis.json, CSV tables, PNG plots)")->required();
   c->add_option("--format", o->format, "Input format: auto, h5, csv, xyz, lammps or summary")->capture_default_str();
@@ -465,7 +475,8 @@ void register_analyze(CLI::App& app) {
       ->take_all();
   c->add_option("--force-bin-width", o->force_bin_width, "Linear force-histogram bin width (units of the mean)")
       ->capture_default_str();
-  c->add_flag("--include-floor-forces", o->include_floor_forces, "Include particle-floor contacts in the force statistics");
+  c->add_flag("--include-floor-forces", o->include_floor_forces,
+              "Include particle-floor contacts in the force statistics");
   c->add_option("--phi-rcp", o->phi_rcp, "phi_RCP of the ensemble fit: a number or 'free'")->capture_default_str();
   c->add_option("--phi-fit-range", o->phi_fit_range, "Ad range LO,HI of the phi(Ad) fit")->capture_default_str();
   c->add_option("--z-fit-range", o->z_fit_range, "Ad range LO,HI of the Z(Ad) fit")->capture_default_str();

@@ -148,32 +148,33 @@ void Deposition::rebuild_all() {
   build_lists();
 }
 
-// A release at random (x, y) at height max(H, z_top + 2 r_p), z_top the top of the packing (Population::packed_top),
+// A release at random (x, y) at height max(H, z_top + 2 r_p), z_top the top of the packing (packed_top),
 // at least a skin away from every particle, including those in the air (up to 100 draws of (x, y); then above the
 // highest particle, in the air or not).
 // The top (z + r) of the packing that a release must clear (docs/deposition.md, "Release"): the sleepers and the
-// active particles joined to the floor or to a sleeper through contacts (the contact table: touching or in a JKR
-// neck). A particle in the air — a rebound integrated step by step when analytic flights are off, or a pair of
-// rebounds that met and stuck — is no more part of the packing than a flight is; the release keeps clear of it by
-// its clearance instead.
-double Deposition::packed_top() const {
+// active particles joined to the floor or to a sleeper through contacts (touching or in a JKR neck). A particle in
+// the air — a rebound integrated step by step when analytic flights are off, or a pair of rebounds that met and
+// stuck — is no more part of the packing than a flight is; the release keeps clear of it by its clearance instead.
+// Called right after a list build: every contact of an active particle is then a listed pair with a record, so the
+// components are found over the active particles and their pairs alone (union–find in storage kept between calls).
+double Deposition::packed_top() {
   const core::ParticleStore& p = pop_.p;
-  const auto n = static_cast<std::uint32_t>(p.size());
-  std::vector<std::uint32_t> parent(n);
-  for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
+  std::vector<std::uint32_t>& parent = packed_parent_;
+  std::vector<char>& grounded = packed_grounded_;
+  parent.resize(p.size());
+  grounded.resize(p.size());
   auto find = [&](std::uint32_t i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
-  for (const auto& [key, rec] : pass_.table().pairs) {
-    (void)rec;
-    const auto i = static_cast<std::uint32_t>(key >> 32), j = static_cast<std::uint32_t>(key & 0xffffffffu);
-    parent[find(i)] = find(j);
-  }
-  std::vector<char> grounded(n, 0);
-  for (std::uint32_t i = 0; i < n; ++i)
-    if (p.state[i] == State::sleeping || (p.state[i] == State::active && pass_.table().floor[i].history.in_contact))
-      grounded[find(i)] = 1;
+  for (std::uint32_t i : pop_.active) parent[i] = i;
+  for (const core::PairEntry& e : pass_.pairs())
+    if (e.rec && p.state[e.j] == State::active) parent[find(e.i)] = find(e.j);
+  for (std::uint32_t i : pop_.active) grounded[i] = 0;
+  for (std::uint32_t i : pop_.active)
+    if (pass_.table().floor[i].history.in_contact) grounded[find(i)] = 1;
+  for (const core::PairEntry& e : pass_.pairs())
+    if (e.rec && p.state[e.j] == State::sleeping) grounded[find(e.i)] = 1;
   double top = pop_.top_sleeping;
   for (std::uint32_t i : pop_.active)
     if (grounded[find(i)]) top = std::max(top, p.x[i].z() + p.radius[i]);

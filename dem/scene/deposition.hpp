@@ -97,7 +97,7 @@ class Deposition {
   Deposition(const SceneConfig& cfg, const Setup& s);
 
   bool release_next();  // false: no room under the lid now (nothing released)
-  double packed_top() const;
+  double packed_top();
   void rebuild_all();  // canonical: grid, lists, flight schedules from the primary state
   void build_lists();
   bool quiescent() const;
@@ -126,6 +126,8 @@ class Deposition {
   std::int64_t next_release_ = 0;
   double quiet_all_ = 0.0;  // full runs: how long the whole scene has been quiet
   std::vector<std::uint32_t> ripe_, untouched_;  // settle's lists of the step, kept to reuse their storage
+  std::vector<std::uint32_t> packed_parent_;     // packed_top's union–find over the active particles
+  std::vector<char> packed_grounded_;
   bool converged_ = false;
   Stop stopped_by_ = Stop::at_rest;
   RunStats stats_;

@@ -24,6 +24,29 @@ std::vector<double> gamma_samples(double theta, double beta, std::size_t n, unsi
 }
 }  // namespace
 
+// fit_density is the fitted P(f) in the histograms' normalisation: over its range it integrates to the share of the
+// samples in that range (the third of them below Q(1/3)), and at a point it matches the gamma density the samples
+// were drawn from (to the fit's error); outside the range it is 0.
+TEST_CASE("analysis: a tail fit's density integrates to its share of the samples and follows the source", "[analysis][forces]") {
+  const auto x = gamma_samples(0.879, 0.839, 100000, 4);
+  const TailFits t = fit_tails(x);
+  REQUIRE(t.small.ok);
+  const GammaFit& g = t.small;
+  const int n = 20000;
+  double integral = 0.0;
+  for (int k = 0; k < n; ++k) {  // midpoint rule on (lo, hi]
+    const double f = g.lo + (g.hi - g.lo) * (k + 0.5) / n;
+    integral += fit_density(g, f) * (g.hi - g.lo) / n;
+  }
+  CHECK(integral == Approx(g.fraction).epsilon(2e-3));
+  CHECK(g.fraction == Approx(1.0 / 3.0).epsilon(1e-3));
+  CHECK(fit_density(g, 1.1 * g.hi) == 0.0);
+  // The source density of f^θ e^{-βf} (θ = 0.879, β = 0.839) at f = hi/2, normalised: β^(θ+1) f^θ e^{-βf} / Γ(θ+1).
+  const double f = 0.5 * g.hi, th = 0.879, be = 0.839;
+  const double source = std::pow(be, th + 1.0) * std::pow(f, th) * std::exp(-be * f) / std::tgamma(th + 1.0);
+  CHECK(fit_density(g, f) == Approx(source).epsilon(0.03));
+}
+
 TEST_CASE("analysis: tail fits recover theta and beta of f^theta exp(-beta f) from 1e5 samples", "[analysis][forces]") {
   // The paper's normal- and tangential-force exponents, on raw (unnormalised) and mean-normalised samples.
   struct Case {

@@ -19,6 +19,19 @@ SceneConfig small_scene(std::int64_t n, std::int64_t seed = 1) {
   resolve(c);
   return c;
 }
+// A stream of n spheres of r_p = 50 µm at U0 = 1 m/s (Ad = 0.04 with ω = 5 mJ/m²) in a box of box_rp r_p, released
+// from height_rp r_p: the release and lid tests' scene, not yet resolved.
+SceneConfig stream_50um(std::int64_t n, double box_rp, double height_rp) {
+  SceneConfig c;
+  c.particle.radius = 5e-5;
+  c.deposition.velocity = 1.0;
+  c.material.work_of_adhesion = 0.005;
+  c.deposition.count = n;
+  c.deposition.box_length = box_rp * c.particle.radius;
+  c.deposition.release_height = height_rp * c.particle.radius;
+  c.deposition.mode = "stream";
+  return c;
+}
 bool same_state(const Deposition& a, const Deposition& b) {
   const auto &pa = a.particles(), &pb = b.particles();
   for (std::size_t i = 0; i < pa.size(); ++i)
@@ -156,14 +169,7 @@ TEST_CASE("stream mode deposits everything and comes to rest", "[deposition]") {
 // and once the first particle rests on the floor the top is that of a particle touching something.
 TEST_CASE("a stream release clears the packing, not a rebound in the air", "[deposition][release]") {
   for (const bool flights : {false, true}) {
-    SceneConfig c;
-    c.particle.radius = 5e-5;
-    c.deposition.velocity = 1.0;
-    c.material.work_of_adhesion = 0.005;
-    c.deposition.count = 2;
-    c.deposition.box_length = 10.0 * c.particle.radius;
-    c.deposition.release_height = 4.0 * c.particle.radius;
-    c.deposition.mode = "stream";
+    SceneConfig c = stream_50um(2, 10.0, 4.0);
     c.deposition.release_period = 5e-3;
     c.run.analytic_flight = flights;
     resolve(c);
@@ -191,13 +197,8 @@ TEST_CASE("a stream release clears the packing, not a rebound in the air", "[dep
 // into them, and the next force pass stops on the overlap).
 TEST_CASE("a crowded release goes above every particle in the air, flight or not", "[deposition][release]") {
   for (const bool flights : {false, true}) {
-    SceneConfig c;
-    c.particle.radius = 5e-5;
-    c.deposition.velocity = 1.0;
-    c.deposition.count = 30;
-    c.deposition.box_length = 4.0 * c.particle.radius;
-    c.deposition.release_height = 100.0 * c.particle.radius;
-    c.deposition.mode = "stream";
+    SceneConfig c = stream_50um(30, 4.0, 100.0);
+    c.material.work_of_adhesion = contact::Material{}.work_of_adhesion;
     c.deposition.release_period = 0.1 * c.particle.radius / c.deposition.velocity;
     c.run.analytic_flight = flights;
     resolve(c);
@@ -228,14 +229,8 @@ TEST_CASE("a crowded release goes above every particle in the air, flight or not
 // the flights on (the flight stopped short of the lid and the contact integrated) it comes to rest at the same time.
 TEST_CASE("a lid mirrors a rebound elastically, with the flights on or off", "[deposition][lid]") {
   auto scene = [](bool flights, double lid) {
-    SceneConfig c;
-    c.particle.radius = 5e-5;
-    c.deposition.velocity = 1.0;
+    SceneConfig c = stream_50um(1, 10.0, 4.0);
     c.material.work_of_adhesion = 1e-4;
-    c.deposition.count = 1;
-    c.deposition.box_length = 10.0 * c.particle.radius;
-    c.deposition.release_height = 4.0 * c.particle.radius;
-    c.deposition.mode = "stream";
     c.deposition.lid_height = lid;
     c.run.analytic_flight = flights;
     resolve(c);
@@ -279,13 +274,8 @@ TEST_CASE("a lid mirrors a rebound elastically, with the flights on or off", "[d
 // A jump over a time with nothing to integrate stops at the stop time, not at the next event past it: the first
 // particle of a stream is still falling (in an analytic flight) at t = 50 us, 100 us before it lands.
 TEST_CASE("a run stopped during a jump ends at the stop time, with the flight in the air", "[deposition][release]") {
-  SceneConfig c;
-  c.particle.radius = 5e-5;
-  c.deposition.velocity = 1.0;
-  c.deposition.count = 2;
-  c.deposition.box_length = 10.0 * c.particle.radius;
-  c.deposition.release_height = 4.0 * c.particle.radius;
-  c.deposition.mode = "stream";
+  SceneConfig c = stream_50um(2, 10.0, 4.0);
+  c.material.work_of_adhesion = contact::Material{}.work_of_adhesion;
   c.deposition.release_period = 5e-3;
   resolve(c);
   Deposition d(c);
