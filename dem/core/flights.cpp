@@ -129,7 +129,7 @@ void Flights::start(Population& pop, std::uint32_t i, double t) {
 void Flights::maybe_take_off(Population& pop, std::uint32_t i, std::uint32_t contacts, double t) {
   if (!s_.single || contacts != 0) return;
   if (pop.p.x[i].z() + pop.p.radius[i] + 3.0 * s_.skin > s_.lid) return;  // at the lid: its contact is integrated
-  if (gap_to_obstacles(pop, i, pop.p.x[i]) <= 3.0 * s_.skin) return;
+  if (!clear_of_obstacles(pop, i, pop.p.x[i], 3.0 * s_.skin)) return;
   start(pop, i, t);
 }
 
@@ -266,6 +266,24 @@ double Flights::gap_to_obstacles(const Population& pop, std::uint32_t i, const V
   return gap;
 }
 
+bool Flights::clear_of_obstacles(const Population& pop, std::uint32_t i, const Vec3& x, double margin,
+                                 const std::vector<std::uint32_t>* exclude) const {
+  const ParticleStore& p = pop.p;
+  const double ri = p.radius[i];
+  if (x.z() - ri <= margin) return false;
+  // Beyond the (2k+1)³ block every particle is more than k·min_cell from x: k = 1 when that already exceeds the
+  // margin, else the block of gap_to_obstacles (k = 2), whose lower bound then decides when it finds nothing.
+  const int k = pop.grid.min_cell() - ri - s_.max_radius > margin ? 1 : 2;
+  if (k == 2 && !(std::max(0.0, k * pop.grid.min_cell() - ri - s_.max_radius) > margin)) return false;
+  bool clear = true;
+  pop.grid.for_each_within(x, k, [&](std::uint32_t j) {
+    if (!clear || j == i) return;
+    if (exclude && std::binary_search(exclude->begin(), exclude->end(), j)) return;
+    if (!(s_.box.min_image(p.x[j] - x).norm() - ri - p.radius[j] > margin)) clear = false;
+  });
+  return clear;
+}
+
 // ---------------------------------------------------------------------------------------------------------------
 // Rigid flights
 
@@ -340,7 +358,7 @@ void Flights::try_rigid(Population& pop, const ForcePass& pass, EnergyLedger& le
     }
     if (!ripe) continue;
     bool clear = true;  // room to fly: as for a lone take-off, three skins to anything else
-    for (std::uint32_t i : members) clear = clear && gap_to_obstacles(pop, i, p.x[i], &members) > 3.0 * s_.skin;
+    for (std::uint32_t i : members) clear = clear && clear_of_obstacles(pop, i, p.x[i], 3.0 * s_.skin, &members);
     if (clear) to_fly.emplace_back(members, std::move(fit));
   }
   std::sort(quiet.begin(), quiet.end());
