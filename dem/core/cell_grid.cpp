@@ -52,6 +52,19 @@ void CellGrid::remove(std::uint32_t i) {
   cell_of_[i] = -1;
 }
 
+bool CellGrid::within(const Vec3& x, int k, std::uint32_t j) const {
+  const std::int64_t c = cell_of_[j];
+  if (c < 0) return false;
+  const int jx = static_cast<int>(c % nx_), jy = static_cast<int>((c / nx_) % ny_), jz = static_cast<int>(c / (nx_ * ny_));
+  const int cx = index(x.x(), nx_, hx_, true), cy = index(x.y(), ny_, hy_, true), cz = index(x.z(), nz_, hz_, false);
+  // The block's periodic columns: offsets -k..k wrapped (all of them when the axis has fewer than 2k + 1 cells).
+  auto near = [k](int a, int b, int n) {
+    const int d = ((a - b) % n + n) % n;
+    return d <= k || n - d <= k;
+  };
+  return std::abs(jz - cz) <= k && near(jx, cx, nx_) && near(jy, cy, ny_);
+}
+
 void CellGrid::move(std::uint32_t i, const Vec3& x) {
   if (cell_of_[i] == cell_index(x)) return;
   remove(i);

@@ -51,6 +51,9 @@ class CellGrid {
     }
   }
 
+  // Whether for_each_within(x, k, ·) visits particle j (in the grid): its cell lies in the block around x's cell.
+  bool within(const Vec3& x, int k, std::uint32_t j) const;
+
   // Calls fn(j) for every particle in the cells around x (each particle once).
   template <class Fn>
   void for_each_near(const Vec3& x, Fn&& fn) const {

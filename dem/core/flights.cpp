@@ -43,7 +43,8 @@ Flights::Flights(const FlightSettings& s, std::size_t particles)
       t0_(particles, 0.0),
       rigid_of_(particles, -1),
       rigid_quiet_(particles, 0.0),
-      local_(particles, 0) {
+      local_(particles, 0),
+      blocker_(particles, -1) {
   reset();
   // Free clusters are looked for 8 times per quiet time (the rigid motion must hold at every look).
   rigid_check_every_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(s_.quiet_time / (8.0 * s_.dt)));
@@ -267,7 +268,7 @@ double Flights::gap_to_obstacles(const Population& pop, std::uint32_t i, const V
 }
 
 bool Flights::clear_of_obstacles(const Population& pop, std::uint32_t i, const Vec3& x, double margin,
-                                 const std::vector<std::uint32_t>* exclude) const {
+                                 const std::vector<std::uint32_t>* exclude) {
   const ParticleStore& p = pop.p;
   const double ri = p.radius[i];
   if (x.z() - ri <= margin) return false;
@@ -275,11 +276,20 @@ bool Flights::clear_of_obstacles(const Population& pop, std::uint32_t i, const V
   // margin, else the block of gap_to_obstacles (k = 2), whose lower bound then decides when it finds nothing.
   const int k = pop.grid.min_cell() - ri - s_.max_radius > margin ? 1 : 2;
   if (k == 2 && !(std::max(0.0, k * pop.grid.min_cell() - ri - s_.max_radius) > margin)) return false;
+  auto blocks = [&](std::uint32_t j) {
+    if (j == i || (exclude && std::binary_search(exclude->begin(), exclude->end(), j))) return false;
+    return !(s_.box.min_image(p.x[j] - x).norm() - ri - p.radius[j] > margin);
+  };
+  // The last blocker first: the answer is the scan's, which would meet it (it is in the grid and in the block).
+  const std::int64_t b = blocker_[i];
+  if (b >= 0 && pop.grid.within(x, k, static_cast<std::uint32_t>(b)) && blocks(static_cast<std::uint32_t>(b)))
+    return false;
   bool clear = true;
   pop.grid.for_each_within(x, k, [&](std::uint32_t j) {
-    if (!clear || j == i) return;
-    if (exclude && std::binary_search(exclude->begin(), exclude->end(), j)) return;
-    if (!(s_.box.min_image(p.x[j] - x).norm() - ri - p.radius[j] > margin)) clear = false;
+    if (clear && blocks(j)) {
+      clear = false;
+      blocker_[i] = j;
+    }
   });
   return clear;
 }

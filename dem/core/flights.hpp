@@ -116,7 +116,7 @@ class Flights {
   // gap_to_obstacles(...) > margin, decided from the fewest cells that can hold an obstacle within the margin and
   // stopping at the first one (the take-off test of every step of a particle touching nothing).
   bool clear_of_obstacles(const Population& pop, std::uint32_t i, const Vec3& x, double margin,
-                          const std::vector<std::uint32_t>* exclude = nullptr) const;
+                          const std::vector<std::uint32_t>* exclude = nullptr);
   // The earliest time a body (centre x, velocity v, bounding radius r) could reach another flight, and the
   // periodic-image horizon of that answer; self_single / self_rigid: itself.
   FlightReach reach_of_flights(const ParticleStore& p, const Vec3& x, const Vec3& v, double r, double t,
@@ -139,6 +139,9 @@ class Flights {
   std::vector<std::int64_t> rigid_of_;          // the key of a particle's rigid flight, -1 if none
   std::vector<double> rigid_quiet_;             // how long the particle's free cluster has moved rigidly [s]
   std::vector<std::uint32_t> local_;            // scratch: index in the active list
+  // Per particle, the obstacle that last failed its take-off test (-1: none), tried first at the next test: a
+  // particle touching nothing in a crowd fails it at every step, mostly against the same neighbour.
+  std::vector<std::int64_t> blocker_;
   std::int64_t rigid_members_ = 0;              // particles in rigid flights
   std::int64_t rigid_check_every_ = 1;          // steps between two looks for free clusters
 };
