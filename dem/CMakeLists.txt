@@ -18,7 +18,7 @@ target_link_libraries(adem_contact PUBLIC adem_options Eigen3::Eigen PRIVATE ade
 
 set(ADEM_CORE_SOURCES core/cell_grid.cpp core/rigid_body.cpp core/force_pass.cpp core/sleep.cpp core/flights.cpp)
 add_library(adem_core ${ADEM_CORE_SOURCES})
-target_link_libraries(adem_core PUBLIC adem_contact PRIVATE adem_warnings)
+target_link_libraries(adem_core PUBLIC adem_contact PRIVATE adem_warnings OpenMP::OpenMP_CXX)
 
 set(ADEM_TWOBODY_SOURCES twobody/two_body.cpp twobody/experiments.cpp)
 add_library(adem_twobody ${ADEM_TWOBODY_SOURCES})
@@ -29,7 +29,7 @@ if(ADEM_TESTS)
   # run on it must fail (tests/twobody/CMakeLists.txt), which shows that they test the production pass.
   add_library(adem_core_faulty STATIC EXCLUDE_FROM_ALL ${ADEM_CORE_SOURCES})
   target_compile_definitions(adem_core_faulty PRIVATE ADEM_FAULT_HALF_REACTION)
-  target_link_libraries(adem_core_faulty PUBLIC adem_contact PRIVATE adem_warnings)
+  target_link_libraries(adem_core_faulty PUBLIC adem_contact PRIVATE adem_warnings OpenMP::OpenMP_CXX)
   add_library(adem_twobody_faulty STATIC EXCLUDE_FROM_ALL ${ADEM_TWOBODY_SOURCES})
   target_link_libraries(adem_twobody_faulty PUBLIC adem_core_faulty PRIVATE adem_warnings)
 endif()

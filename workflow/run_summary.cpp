@@ -118,7 +118,8 @@ nlohmann::json run_summary(const scene::Deposition& dep, double wall_time_s, con
                 {{"decades", {"<1e-6", "1e-6..1e-5", "1e-5..1e-4", "1e-4..1e-3", "1e-3..1e-2", "1e-2..0.1", "0.1..1", ">=1"}},
                  {"counts", std::vector<std::int64_t>(std::begin(ws.displacement), std::end(ws.displacement))}}},
                {"rigid_flights", st.rigid_flights},
-               {"steps_jumped", st.time_jumps}};
+               {"steps_jumped", st.time_jumps},
+               {"threaded_passes", dep.threaded_passes()}};
   s["config"] = scene::to_json(cfg);
   return s;
 }

@@ -11,6 +11,19 @@
 
 namespace adem::core {
 
+namespace {
+
+// A pair's history as the pair sees it when listed from its larger index (contact::seen_from_other_side).
+contact::ContactHistory as_seen(bool mirrored, const contact::ContactHistory& h) {
+  return mirrored ? contact::seen_from_other_side(h) : h;
+}
+
+// Below this many listed pairs a pass stays on one thread: a parallel region costs a few microseconds, the
+// evaluation of a pair about a tenth of one (docs/benchmarks.md, "Threads").
+constexpr std::size_t parallel_pairs = 64;
+
+}  // namespace
+
 ForcePass::ForcePass(contact::AnyContactLaw law, const contact::PairConstants& pp,
                      const std::optional<contact::PairConstants>& pw, double skin, double max_overlap,
                      std::size_t particles)
@@ -95,19 +108,38 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
   }
   std::visit(
       [&](const auto& law) {
-        for (PairEntry& e : pairs_) {
+        // Each listed pair in two halves: `assess` evaluates the law and writes only into its outcome; `apply`
+        // books the outcome (forces on the particles, the contact table, the events) in the list's order. The
+        // halves of different pairs do not touch each other's data, so assessing every pair first — on several
+        // threads — and applying them after, in order, gives the same bits as one pair after the other.
+        auto assess = [&](const PairEntry& e, PairOutcome& o) __attribute__((always_inline)) {
           const std::uint32_t i = e.i, j = e.j;
-          ++checks;
           const Vec3 d = image(p.x[j] - p.x[i]);
           const double dist2 = d.squaredNorm();
           const double touch = p.radius[i] + p.radius[j];
-          if (!e.rec && dist2 >= touch * touch) continue;  // apart and no neck: nothing to evaluate
+          if (!e.rec && dist2 >= touch * touch) {  // apart and no neck: nothing to evaluate
+            o.kind = PairOutcome::apart;
+            return;
+          }
           const double dist = std::sqrt(dist2);
-          const bool j_active = p.state[j] == State::active;
-          contact::Kinematics k =
-              contact::sphere_sphere(d, dist, p.v[i], p.v[j], p.w[i], p.w[j], p.radius[i], p.radius[j]);
-          contact::add_predicted_rate(k, kick_ahead_[i], j_active ? kick_ahead_[j] : Vec3::Zero());
-          if (k.delta > max_overlap)
+          o.j_active = p.state[j] == State::active;
+          o.k = contact::sphere_sphere(d, dist, p.v[i], p.v[j], p.w[i], p.w[j], p.radius[i], p.radius[j]);
+          contact::add_predicted_rate(o.k, kick_ahead_[i], o.j_active ? kick_ahead_[j] : Vec3::Zero());
+          if (o.k.delta > max_overlap) {
+            o.kind = PairOutcome::blown;
+            return;
+          }
+          o.h = e.rec ? as_seen(i > j, e.rec->history) : contact::ContactHistory{};
+          o.cf = law.evaluate(pp_, o.k, o.h, dt);
+          o.kind = PairOutcome::evaluated;
+        };
+        auto apply = [&](PairEntry& e, const PairOutcome& o) __attribute__((always_inline)) {
+          const std::uint32_t i = e.i, j = e.j;
+          ++checks;
+          if (o.kind == PairOutcome::apart) return;
+          const contact::Kinematics& k = o.k;
+          const bool j_active = o.j_active;
+          if (o.kind == PairOutcome::blown)
             // What tells a missed contact (no record: the pair was not evaluated while it closed) from a collision
             // too fast for the model (a record, and an approach rate of tens of m/s): both are in the message.
             throw NumericalError("overlap " + check::format_value(k.delta / p.radius[i]) + " r_p between particles " +
@@ -117,16 +149,13 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
                                  (e.rec ? "in contact before this step" : "not in contact before this step") + ", j " +
                                  (j_active ? "active" : "asleep") + "): the run blew up or dt is too large");
           const bool mirrored = i > j;  // listed from its larger index: the table's history is seen from j
-          auto as_seen = [mirrored](const contact::ContactHistory& hh) {
-            return mirrored ? contact::seen_from_other_side(hh) : hh;
-          };
-          contact::ContactHistory h = e.rec ? as_seen(e.rec->history) : contact::ContactHistory{};
-          const contact::ContactForces cf = law.evaluate(pp_, k, h, dt);
+          const contact::ContactHistory& h = o.h;
+          const contact::ContactForces& cf = o.cf;
           ++evaluations;
           if (General && probe) probe->entries.push_back({i, static_cast<std::int64_t>(j), k, cf});
           if (!cf.in_contact) {
             if (e.rec) {  // broken
-              if (energy_on) ledger.book_break(law.break_loss(pp_, k, as_seen(e.rec->history), dt));
+              if (energy_on) ledger.book_break(law.break_loss(pp_, k, as_seen(mirrored, e.rec->history), dt));
               table_.pairs.erase(pair_key(i, j));
               e.rec = nullptr;
               ev.disturbed.push_back(i);
@@ -135,12 +164,12 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
               else
                 ev.wake.push_back({j, WakeCause::broken});
             }
-            continue;
+            return;
           }
           if (!e.rec) e.rec = &table_.pairs[pair_key(i, j)];
           if (energy_on)
-            ledger.book_limits(law, pp_, k, as_seen(e.rec->history), h, cf, dt);  // (before it is overwritten)
-          e.rec->history = as_seen(h);
+            ledger.book_limits(law, pp_, k, as_seen(mirrored, e.rec->history), h, cf, dt);  // (before it is overwritten)
+          e.rec->history = as_seen(mirrored, h);
           ++count_[i];
           p.f[i] += cf.force_i;
           p.t[i] += cf.torque_i;
@@ -187,6 +216,20 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
             e.rec->force_ref = cf.force_i;
           } else if ((cf.force_i - e.rec->force_ref).squaredNorm() > wake_force * wake_force) {
             ev.wake.push_back({j, WakeCause::force});
+          }
+        };
+        const std::size_t n = pairs_.size();
+        if (threads_ > 1 && n >= parallel_pairs) {
+          outcomes_.resize(n);
+          ++threaded_passes_;
+#pragma omp parallel for num_threads(threads_) schedule(static)
+          for (std::size_t m = 0; m < n; ++m) assess(pairs_[m], outcomes_[m]);
+          for (std::size_t m = 0; m < n; ++m) apply(pairs_[m], outcomes_[m]);
+        } else {
+          PairOutcome o;
+          for (PairEntry& e : pairs_) {
+            assess(e, o);
+            apply(e, o);
           }
         }
         if (!floor_) return;

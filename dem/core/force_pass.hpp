@@ -155,8 +155,23 @@ class ForcePass {
   void tear_overstretched(const ParticleStore& p, const PeriodicBox& box);
   // Forgets the list and the last forces (the particles were replaced: a checkpoint was loaded).
   void reset(std::size_t particles);
+  // Threads for the pair loop's evaluations (1: none). The result does not depend on it, to the bit: the pairs'
+  // contributions are booked in the list's order whatever the threads.
+  void set_threads(int threads) { threads_ = threads < 1 ? 1 : threads; }
+  int threads() const { return threads_; }
+  // Passes whose pair loop ran on threads (since construction; not checkpointed).
+  std::int64_t threaded_passes() const { return threaded_passes_; }
 
  private:
+  // One listed pair's evaluation, made before it is booked (ForcePass::pass).
+  struct PairOutcome {
+    enum Kind : std::uint8_t { apart, evaluated, blown } kind = apart;
+    bool j_active = false;
+    contact::Kinematics k;
+    contact::ContactHistory h;  // after the evaluation, as seen from i
+    contact::ContactForces cf;
+  };
+
   template <bool General>
   void pass(ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box,
                    const PassStep& s, EnergyLedger& ledger, const ExternalLoads* loads, ContactProbe* probe);
@@ -172,6 +187,9 @@ class ForcePass {
   std::vector<Vec3> kick_ahead_;      // F·dt/(2m) of the last forces: the dashpots' end-of-step velocity
   std::vector<Vec3> x_at_build_;      // each active particle's position when the list was built
   ForceEvents events_;                // the last evaluation's (its buffers reused: no allocation per step)
+  int threads_ = 1;
+  std::int64_t threaded_passes_ = 0;
+  std::vector<PairOutcome> outcomes_;  // the threaded pass's outcomes, one per listed pair
 };
 
 }  // namespace adem::core

@@ -71,6 +71,9 @@ std::vector<Key> keys(SceneConfig& c) {
       {"run.jkr_solver", &r.jkr_solver,
        "JKR a(delta): newton (from each contact's previous root) | closed (closed form at every evaluation, the "
        "arithmetic before 2026-12-18; not part of a checkpoint's identity)"},
+      {"run.threads", &r.threads,
+       "threads of the pair loop, 1-64 (the same result to the bit; pays where hundreds of pairs are awake: "
+       "docs/benchmarks.md, \"Threads\"; not part of a checkpoint's identity)"},
       {"run.stiffness_reduction", &r.stiffness_reduction,
        "k >= 1: run E/k with w/k^0.4, mu_f, xi_crit x k^0.4, twisting factor / k^0.2 (docs/parameters.md); 1 = off"},
   };
@@ -241,6 +244,8 @@ void resolve(SceneConfig& cfg) {
   check::non_negative("run.sleep_time", r.sleep_time, "s");
   check::in_range("run.sleep_periods", r.sleep_periods, 0.0, 100.0, true, false);
   check::non_negative("run.wake_force_fraction", r.wake_force_fraction);
+  if (r.threads < 1 || r.threads > 64)
+    throw InputError("run.threads", "must be in [1, 64], got " + std::to_string(r.threads));
   check::in_range("run.skin", r.skin, 0.0, 2.0, true, false);
   check::non_negative("run.checkpoint_interval", r.checkpoint_interval, "s");
   check::in_range("run.max_overlap", r.max_overlap, 0.0, 1.0, true, false);
@@ -306,6 +311,7 @@ std::string scene_identity(const SceneConfig& cfg) {
   nlohmann::json j = to_json(cfg);
   j["run"].erase("checkpoint_interval");
   j["run"].erase("jkr_solver");  // the arithmetic of a(δ), not the scene
+  j["run"].erase("threads");     // the same bits on any number
   return j.dump();
 }
 

@@ -46,6 +46,7 @@ struct RunParams {
   double stiffness_reduction = 1.0;   // k: run E/k with the compensations of contact::reduce_stiffness (1 = off)
   bool energy_budget = false;         // account the energy budget (summary.json "energy"; +~30 % run time)
   std::string jkr_solver = "newton";  // a(δ): newton (from each contact's previous root) | closed (closed form always)
+  std::int64_t threads = 1;           // threads of the force pass's pair loop; the result does not depend on it
 };
 
 struct SceneConfig {

@@ -101,6 +101,7 @@ Deposition::Deposition(const SceneConfig& cfg, const Setup& s)
       flights_(s.flights, static_cast<std::size_t>(cfg.deposition.count)) {
   const auto n = static_cast<std::size_t>(cfg_.deposition.count);
   if (cfg_.deposition.lid_height > 0.0) pass_.set_lid(cfg_.deposition.lid_height);
+  pass_.set_threads(static_cast<int>(cfg_.run.threads));
   core::ParticleStore& p = pop_.p;
   p.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -73,6 +73,8 @@ class Deposition {
   bool converged() const { return converged_; }
   const contact::TimeScales& time_scales() const { return ts_; }
   const core::SleepRule& sleep_rule() const { return sleep_.rule(); }
+  // Force passes whose pair loop ran on run.threads threads (since this object was made).
+  std::int64_t threaded_passes() const { return pass_.threaded_passes(); }
   // Every contact of the packing (pairs in contact or in a JKR neck, floor contacts), evaluated now with dt = 0,
   // in a canonical order (i ascending, then j; floor first).
   std::vector<OutputContact> contacts() const { return pass_.contacts(pop_.p, box_); }

@@ -413,3 +413,31 @@ TEST_CASE("a non-adhesive (Hertz) deposition comes to rest, with sleep threshold
   CHECK(d.sleep_rule().speed < 1e-3 * c.deposition.velocity);
   CHECK(d.sleep_rule().wake_force == Approx(c.run.wake_force_fraction * W).epsilon(1e-12));
 }
+
+TEST_CASE("the pair loop on threads gives the same bits as on one", "[deposition][threads]") {
+  // A stream of 100 spheres in a box of 10 r_p: from the first landings on, more than the 64 listed pairs from
+  // which a pass goes on threads. Stopped at 10 ms (about 5e4 passes, most of them threaded).
+  SceneConfig one = stream_50um(100, 10.0, 40.0);
+  resolve(one);
+  SceneConfig two = one;
+  two.run.threads = 2;
+  Deposition a(one), b(two);
+  a.stop_at(0.01);
+  b.stop_at(0.01);
+  a.run();
+  b.run();
+  CHECK(a.threaded_passes() == 0);
+  INFO(b.threaded_passes() << " of " << b.stats().steps << " passes threaded");
+  CHECK(b.threaded_passes() > 1000);
+  CHECK(a.stats().contact_evaluations == b.stats().contact_evaluations);
+  CHECK(a.stats().wake_ups == b.stats().wake_ups);
+  CHECK(same_state(a, b));
+}
+
+TEST_CASE("run.threads outside 1..64 is refused", "[deposition][threads]") {
+  SceneConfig c = small_scene(10);
+  for (std::int64_t n : {0, -1, 65}) {
+    c.run.threads = n;
+    CHECK_THROWS_WITH(resolve(c), Catch::Contains("run.threads") && Catch::Contains("[1, 64]"));
+  }
+}
