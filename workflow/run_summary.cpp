@@ -88,6 +88,8 @@ nlohmann::json run_summary(const scene::Deposition& dep, double wall_time_s, con
   if (const double b = scene::weight_number(cfg); std::isfinite(b)) s["weight_number"] = b;
   s["simulated_time_s"] = dep.time();
   s["time_step_s"] = dep.time_step();
+  const core::SleepRule& sr = dep.sleep_rule();
+  s["sleep_rule"] = {{"speed_m_s", sr.speed}, {"quiet_time_s", sr.quiet_time}, {"wake_force_n", sr.wake_force}};
   s["wall_time_s"] = wall_time_s;
   s["steps"] = st.steps;
   s["kinetic_energy_j"] = dep.kinetic_energy();
