@@ -1,0 +1,19 @@
+#pragma once
+// The two-particle equilibrium diagram of adem equilibrium diagram (docs/equilibrium.md): the equilibrium lines
+// θ_max(F_ext) of every radius on a log force axis, the sliding lines (one per group of coinciding radii), the
+// rolling lines (k_r ξ_crit, or the paper's rear-force view in the schematic), the Hertz lines, the equilibrium
+// region of the largest radius shaded; drawn from equilibrium_lines.csv (equilibrium::write_lines_csv).
+#include <filesystem>
+#include <string>
+
+#include "equilibrium/diagram.hpp"
+
+namespace adem::figures {
+
+// dir/stem.png and (the same script's second output, `svgfile`) dir/stem.svg, both written atomically, and the
+// script dir/stem.gp, which names the CSV beside it (`gnuplot stem.gp` in dir makes both again). schematic: the
+// paper's front/rear-force view of the rolling limit. False when gnuplot is missing or failed (the script stays).
+bool equilibrium_figure(const std::filesystem::path& dir, const std::string& stem, const equilibrium::Diagram& d,
+                        const std::filesystem::path& csv, bool schematic, const std::string& title);
+
+}  // namespace adem::figures
