@@ -14,6 +14,10 @@
 //
 // The normal dashpot sees the end-of-step rate predicted with the last forces (contact/kinematics.hpp): the
 // pass keeps F·dt/(2m) of the previous evaluation for that.
+//
+// Threads (set_threads): the pairs' evaluations may run on several threads; each writes only its own outcome, and
+// the outcomes are booked (forces, the contact table, the events) afterwards in the list's order, so the result is
+// the same to the bit on any number of threads.
 #include <cstdint>
 #include <limits>
 #include <optional>
