@@ -72,8 +72,8 @@ std::vector<Key> keys(SceneConfig& c) {
        "JKR a(delta): newton (from each contact's previous root) | closed (closed form at every evaluation, the "
        "arithmetic before 2026-12-18; not part of a checkpoint's identity)"},
       {"run.threads", &r.threads,
-       "threads of the pair loop, 1-64 (the same result to the bit; pays where hundreds of pairs are awake: "
-       "docs/benchmarks.md, \"Threads\"; not part of a checkpoint's identity)"},
+       "threads of the pair loop, 1-64: the same result to the bit (not part of a checkpoint's identity); slower than "
+       "one on the 2-core machine it was measured on (docs/benchmarks.md, \"Threads\")"},
       {"run.stiffness_reduction", &r.stiffness_reduction,
        "k >= 1: run E/k with w/k^0.4, mu_f, xi_crit x k^0.4, twisting factor / k^0.2 (docs/parameters.md); 1 = off"},
   };
