@@ -272,10 +272,10 @@ bool Flights::clear_of_obstacles(const Population& pop, std::uint32_t i, const V
   const ParticleStore& p = pop.p;
   const double ri = p.radius[i];
   if (x.z() - ri <= margin) return false;
-  // Beyond the (2k+1)³ block every particle is more than k·min_cell from x: k = 1 when that already exceeds the
-  // margin, else the block of gap_to_obstacles (k = 2), whose lower bound then decides when it finds nothing.
-  const int k = pop.grid.min_cell() - ri - s_.max_radius > margin ? 1 : 2;
-  if (k == 2 && !(std::max(0.0, k * pop.grid.min_cell() - ri - s_.max_radius) > margin)) return false;
+  // The block of gap_to_obstacles (k = 2): beyond it every particle is more than 2·min_cell from x, the lower bound
+  // that decides when the block holds nothing within the margin.
+  constexpr int k = 2;
+  if (!(std::max(0.0, k * pop.grid.min_cell() - ri - s_.max_radius) > margin)) return false;
   auto blocks = [&](std::uint32_t j) {
     if (j == i || (exclude && std::binary_search(exclude->begin(), exclude->end(), j))) return false;
     return !(s_.box.min_image(p.x[j] - x).norm() - ri - p.radius[j] > margin);

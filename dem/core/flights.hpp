@@ -113,8 +113,8 @@ class Flights {
   // when nothing lies within the searched block of cells); `exclude` (ascending) is left out.
   double gap_to_obstacles(const Population& pop, std::uint32_t i, const Vec3& x,
                           const std::vector<std::uint32_t>* exclude = nullptr) const;
-  // gap_to_obstacles(...) > margin, decided from the fewest cells that can hold an obstacle within the margin and
-  // stopping at the first one (the take-off test of every step of a particle touching nothing).
+  // gap_to_obstacles(...) > margin, the same answer, stopping at the first obstacle within the margin and trying
+  // first the one that blocked the particle last (the take-off test of every step of a particle touching nothing).
   bool clear_of_obstacles(const Population& pop, std::uint32_t i, const Vec3& x, double margin,
                           const std::vector<std::uint32_t>* exclude = nullptr);
   // The earliest time a body (centre x, velocity v, bounding radius r) could reach another flight, and the
