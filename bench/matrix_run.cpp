@@ -280,6 +280,22 @@ Prepared prepare(const Options& o, const std::string& name) {
   Matrix& m = p.m;
   scene::SceneConfig& base = p.base;
   if (o.seeds > 0) m.seeds = o.seeds;
+  if (!o.rows.empty()) {  // a subset of the rows, in the matrix's order; the reference (and its cache) as always
+    std::string names;
+    for (const auto& st : m.settings) {
+      if (!names.empty()) names += ", ";
+      names += st.name;
+    }
+    for (const auto& want : o.rows)
+      if (std::none_of(m.settings.begin(), m.settings.end(), [&](const Setting& st) { return st.name == want; })) {
+        std::string msg = "unknown row '";
+        msg += want + "' of matrix " + name + " (rows: " + names + ")";
+        throw InputError("rows", msg);
+      }
+    std::erase_if(m.settings, [&](const Setting& st) {
+      return std::find(o.rows.begin(), o.rows.end(), st.name) == o.rows.end();
+    });
+  }
   for (const auto& s : m.scene) scene::apply_override(base, s);
   for (const auto& s : o.sets) scene::apply_override(base, s);
   {
@@ -311,7 +327,8 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
     report.progress(line);
   };
 
-  // The reference, cached per seed under DIR/reference/, keyed by its resolved configuration; the missing seeds
+  // The reference, cached per seed under DIR/reference/, keyed by its scene identity (as a checkpoint is: keys that
+  // only say how it is run left out, keys added since read back at the values they stood for); the missing seeds
   // are run `jobs` at a time.
   std::vector<RunResult> ref(static_cast<std::size_t>(m.seeds));
   std::vector<int> missing;
@@ -320,7 +337,7 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
     for (const auto& s : m.reference) scene::apply_override(c, s);
     c.run.seed = k;
     scene::resolve(c);
-    return scene::to_json(c);
+    return scene::scene_identity(c);
   };
   auto cache_of = [&](int k) { return dir / "reference" / ("seed-" + std::to_string(k) + ".json"); };
   for (int k = 1; k <= m.seeds; ++k) {
@@ -331,7 +348,7 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
       json j;
       try {
         in >> j;
-        if (j.at("config") == identity_of(k)) {
+        if (scene::scene_identity_read_back(j.at("config").dump()) == identity_of(k)) {
           ref[static_cast<std::size_t>(k - 1)] = run_from_json(j.at("run"), m.phi_reading);
           say("  reference seed " + std::to_string(k) + ": cached (" + cache.string() + ")");
           cached = true;
@@ -344,7 +361,7 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
   }
   const std::vector<RunResult> computed = run_parallel(missing, o.jobs, [&](int k) {
     RunResult r = run_one(base, m.reference, k, m.phi_reading, made_by);
-    io::write_text_atomically(cache_of(k), json{{"config", identity_of(k)}, {"run", to_json(r)}}.dump() + "\n");
+    io::write_text_atomically(cache_of(k), json{{"config", json::parse(identity_of(k))}, {"run", to_json(r)}}.dump() + "\n");
     say("  reference seed " + std::to_string(k) + ": " + fmt("%.1f", r.wall) + " s (cpu " + fmt("%.1f", r.cpu) + " s)");
     return r;
   });

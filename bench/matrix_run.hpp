@@ -19,6 +19,7 @@ struct Options {
   int jobs = 2;    // runs side by side (threads)
   std::string matrix = "settings";  // settings, rebound, dense, both or all
   std::vector<std::string> sets;    // overrides of the bench scene ("key=value")
+  std::vector<std::string> rows;    // the matrix's rows to run (by name; empty = all), the reference always
   std::string out;                  // output directory
 };
 

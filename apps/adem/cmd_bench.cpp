@@ -29,6 +29,8 @@ void register_bench(CLI::App& app) {
                 "captured particles rolling into place), corner (Ad = 0.04 in stream release), both (settings and rebound, and one front over the "
                 "settings they share) or all (the three and one front); the scaling study is bench/scaling.sh");
   c->add_option("--set", o->options.sets, "Override a key of the bench scene: --set deposition.count=60 (repeatable)");
+  c->add_option("--rows", o->options.rows, "Only these rows of the matrix (names as in bench.md, comma-separated)")
+      ->delimiter(',');
   c->add_option("--out", o->options.out, "Output directory: bench.json, bench.md, reference/ (cached reference runs)");
   c->add_flag("--quiet", o->quiet, "No per-run progress lines on stderr");
   c->callback([o] {

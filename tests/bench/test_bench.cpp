@@ -39,6 +39,7 @@ TEST_CASE("adem bench refuses bad input and writes nothing", "[bench]") {
   CHECK(run("bench --quick --seeds 0 --out " + dir.string()) != 0);
   CHECK(run("bench --quick --jobs 0 --out " + dir.string()) != 0);
   CHECK(run("bench --quick --set run.time_step_fraction=0.9 --out " + dir.string()) != 0);
+  CHECK(run("bench --quick --rows default,nonsense --out " + dir.string()) != 0);
   CHECK_FALSE(fs::exists(dir));
 }
 
@@ -174,6 +175,45 @@ TEST_CASE("adem bench --matrix corner --quick: the random-close corner in stream
   const json cached = json::parse(cached_in).at("run"), summary = json::parse(summary_in);
   CHECK(cached.at("volume_fraction").get<double>() == summary.at("volume_fraction_surface").get<double>());
   CHECK(cached.at("volume_fraction").get<double>() != summary.at("volume_fraction_top").get<double>());
+}
+
+TEST_CASE("adem bench --rows: a subset of a matrix's rows against the cached reference of an older run", "[bench]") {
+  const fs::path dir = fs::path(ADEM_BENCH_WORK) / "rows";
+  fs::remove_all(dir);
+  REQUIRE(run("bench --matrix corner --quick --rows no-rigid-flight,default --out " + dir.string()) == 0);
+  json b;
+  {
+    std::ifstream in(dir / "bench.json");
+    b = json::parse(in);
+  }
+  std::vector<std::string> names;
+  for (const auto& r : b.at("settings")) names.push_back(r.at("name").get<std::string>());
+  CHECK(names == std::vector<std::string>{"default", "no-rigid-flight"});  // the matrix's order
+  const double phi_ref = b.at("reference").at("volume_fraction").at("mean").get<double>();
+  const double phi_default = b.at("settings").at(0).at("volume_fraction").at("mean").get<double>();
+
+  // A cache written before a key existed (here run.threads, which does not change the scene) still serves: it is
+  // read back as a checkpoint is. Marked with a φ no run gives, seed 1 must come back from the file.
+  const fs::path cache = dir / "reference" / "seed-1.json";
+  json c;
+  {
+    std::ifstream in(cache);
+    c = json::parse(in);
+  }
+  REQUIRE(c.at("config").at("run").contains("threads"));
+  c["config"]["run"].erase("threads");
+  const double phi_1 = c.at("run").at("volume_fraction").get<double>();
+  c["run"]["volume_fraction"] = phi_1 + 0.125;
+  std::ofstream(cache) << c.dump();
+  REQUIRE(run("bench --matrix corner --quick --rows default --out " + dir.string()) == 0);
+  std::ifstream in(dir / "bench.json");
+  const json again = json::parse(in);
+  REQUIRE(again.at("settings").size() == 1);
+  const int seeds = again.at("seeds").get<int>();
+  CHECK(again.at("reference").at("volume_fraction").at("mean").get<double>() ==
+        Approx(phi_ref + 0.125 / seeds).epsilon(1e-12));
+  // The row reruns to the same bits.
+  CHECK(again.at("settings").at(0).at("volume_fraction").at("mean").get<double>() == phi_default);
 }
 
 TEST_CASE("adem bench --matrix all --quick: the dense scene and two fronts over the settings of the three", "[bench]") {
