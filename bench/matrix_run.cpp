@@ -455,13 +455,13 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
 
   // The paper's case a at N = 1000 with the defaults: the skip factor against a full run (whose work is counted,
   // not run: a full case a would integrate ~1e10 particle-steps), and the wall time a full run would take at the
-  // cost per integrated particle-step measured in the bench's full runs.
+  // cost per integrated particle-step measured in the bench's full runs (so not when --rows leaves them out).
   json case_a;
-  if (m.case_a) {
+  const auto full_row =
+      std::find_if(rows.begin(), rows.end(), [](const Row& r) { return r.setting->name == "full"; });
+  if (m.case_a && full_row != rows.end()) {
     const RunResult a = run_one(scene::SceneConfig{}, {}, 1, "top", made_by);
     say("  case a (N = 1000) seed 1: " + fmt("%.2f", a.wall) + " s");
-    const auto full_row =
-        std::find_if(rows.begin(), rows.end(), [](const Row& r) { return r.setting->name == "full"; });
     const json& full = full_row->summary;  // sleep and flight off at the default dt
     const double cost = full["cpu_time_s"].get<double>() / full["particle_steps_integrated"].get<double>();
     const double full_work = a.integrated + a.skipped_flight + a.skipped_sleeping;

@@ -131,6 +131,7 @@ void Flights::maybe_take_off(Population& pop, std::uint32_t i, std::uint32_t con
   if (!s_.single || contacts != 0) return;
   if (pop.p.x[i].z() + pop.p.radius[i] + 3.0 * s_.skin > s_.lid) return;  // at the lid: its contact is integrated
   if (!clear_of_obstacles(pop, i, pop.p.x[i], 3.0 * s_.skin)) return;
+  if (near_a_flight(pop.p, pop.p.x[i], pop.p.radius[i], t, 3.0 * s_.skin)) return;
   start(pop, i, t);
 }
 
@@ -294,6 +295,15 @@ bool Flights::clear_of_obstacles(const Population& pop, std::uint32_t i, const V
   return clear;
 }
 
+bool Flights::near_a_flight(const ParticleStore& p, const Vec3& x, double r, double t, double margin) const {
+  for (std::uint32_t k : flying_)
+    if (!(s_.box.min_image(position(p, k, t) - x).norm() - r - p.radius[k] > margin)) return true;
+  for (const auto& [key, f] : rigid_)
+    if (!(s_.box.min_image(s_.box.wrap(f.body.centre(t)) - x).norm() - r - f.body.bounding_radius() > margin))
+      return true;
+  return false;
+}
+
 // ---------------------------------------------------------------------------------------------------------------
 // Rigid flights
 
@@ -368,7 +378,9 @@ void Flights::try_rigid(Population& pop, const ForcePass& pass, EnergyLedger& le
     }
     if (!ripe) continue;
     bool clear = true;  // room to fly: as for a lone take-off, three skins to anything else
-    for (std::uint32_t i : members) clear = clear && clear_of_obstacles(pop, i, p.x[i], 3.0 * s_.skin, &members);
+    for (std::uint32_t i : members)
+      clear = clear && clear_of_obstacles(pop, i, p.x[i], 3.0 * s_.skin, &members) &&
+              !near_a_flight(p, p.x[i], p.radius[i], t, 3.0 * s_.skin);
     if (clear) to_fly.emplace_back(members, std::move(fit));
   }
   std::sort(quiet.begin(), quiet.end());

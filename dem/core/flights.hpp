@@ -76,8 +76,8 @@ class Flights {
 
   // Particle i (active or just released, at its x, v) starts a single flight at t.
   void start(Population& pop, std::uint32_t i, double t);
-  // An active particle that touches nothing and has room to move (more than three skins to its nearest obstacle)
-  // flies.
+  // An active particle that touches nothing and has room to move (more than three skins to its nearest obstacle
+  // and to every flight) flies.
   void maybe_take_off(Population& pop, std::uint32_t i, std::uint32_t contacts, double t);
   // Every flight against the obstacles where they are now (after a list build).
   void reschedule(const Population& pop, double t);
@@ -117,6 +117,11 @@ class Flights {
   // first the one that blocked the particle last (the take-off test of every step of a particle touching nothing).
   bool clear_of_obstacles(const Population& pop, std::uint32_t i, const Vec3& x, double margin,
                           const std::vector<std::uint32_t>* exclude = nullptr);
+  // Whether a flight (single, or rigid by its bounding sphere) is within `margin` of the surface
+  // of a sphere of radius r at x at time t. The grid does not hold the flights: without this test a particle
+  // touching nothing beside a flight took off and was due to land at once, step after step (in the corner bench
+  // scene 42 483 flights of one step in 0.04 s, each with a list build: docs/deposition.md).
+  bool near_a_flight(const ParticleStore& p, const Vec3& x, double r, double t, double margin) const;
   // The earliest time a body (centre x, velocity v, bounding radius r) could reach another flight, and the
   // periodic-image horizon of that answer; self_single / self_rigid: itself.
   FlightReach reach_of_flights(const ParticleStore& p, const Vec3& x, const Vec3& v, double r, double t,

@@ -192,16 +192,17 @@ TEST_CASE("adem bench --rows: a subset of a matrix's rows against the cached ref
   const double phi_ref = b.at("reference").at("volume_fraction").at("mean").get<double>();
   const double phi_default = b.at("settings").at(0).at("volume_fraction").at("mean").get<double>();
 
-  // A cache written before a key existed (here run.threads, which does not change the scene) still serves: it is
-  // read back as a checkpoint is. Marked with a φ no run gives, seed 1 must come back from the file.
+  // A cache written before a key existed (here deposition.lid_height, whose absence meant no lid) still serves: it
+  // is read back as a checkpoint is. Marked with a φ no run gives, seed 1 must come back from the file.
   const fs::path cache = dir / "reference" / "seed-1.json";
   json c;
   {
     std::ifstream in(cache);
     c = json::parse(in);
   }
-  REQUIRE(c.at("config").at("run").contains("threads"));
-  c["config"]["run"].erase("threads");
+  CHECK_FALSE(c.at("config").at("run").contains("threads"));  // how a run goes is not the scene
+  REQUIRE(c.at("config").at("deposition").contains("lid_height"));
+  c["config"]["deposition"].erase("lid_height");
   const double phi_1 = c.at("run").at("volume_fraction").get<double>();
   c["run"]["volume_fraction"] = phi_1 + 0.125;
   std::ofstream(cache) << c.dump();
@@ -214,6 +215,21 @@ TEST_CASE("adem bench --rows: a subset of a matrix's rows against the cached ref
         Approx(phi_ref + 0.125 / seeds).epsilon(1e-12));
   // The row reruns to the same bits.
   CHECK(again.at("settings").at(0).at("volume_fraction").at("mean").get<double>() == phi_default);
+}
+
+TEST_CASE("adem bench --rows without the full row: no case-a estimate (it needs the full row's cost)", "[bench]") {
+  const fs::path dir = fs::path(ADEM_BENCH_WORK) / "rows-settings";
+  fs::remove_all(dir);
+  // The full matrix (whose case-a estimate --quick leaves out) on one seed of a 24-particle scene.
+  const std::string small = "bench --seeds 1 --set deposition.count=24 --out " + dir.string();
+  REQUIRE(run(small + " --rows default") == 0);
+  std::ifstream in(dir / "bench.json");
+  const json b = json::parse(in);
+  CHECK(b.at("settings").size() == 1);
+  CHECK_FALSE(b.contains("case_a"));
+  REQUIRE(run(small + " --rows default,full") == 0);
+  std::ifstream again_in(dir / "bench.json");
+  CHECK(json::parse(again_in).contains("case_a"));
 }
 
 TEST_CASE("adem bench --matrix all --quick: the dense scene and two fronts over the settings of the three", "[bench]") {

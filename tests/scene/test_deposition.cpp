@@ -441,3 +441,31 @@ TEST_CASE("run.threads outside 1..64 is refused", "[deposition][threads]") {
     CHECK_THROWS_WITH(resolve(c), Catch::Contains("run.threads") && Catch::Contains("[1, 64]"));
   }
 }
+
+TEST_CASE("a particle touching nothing beside a flight does not take off (no take-off/landing thrash)",
+          "[deposition][flight][rigid]") {
+  // The corner bench scene (docs/benchmarks.md, "The random-close corner"): a stream of 100 spheres at Ad = 0.04 in
+  // a box of 10 r_p, released 4 r_p above the packing, to 40 ms. The flights are not in the cell grid, so the
+  // obstacle test of a take-off does not see them: a particle touching nothing beside a flight would fly, be due at
+  // once (the other flight within reach) and land, step after step, each landing with a list build. With rigid
+  // flights on, that took 4.9 times the list builds of the same run without them (39 892 against 8127); a take-off
+  // now also needs three skins to every flight, and what is left (1.8 times) is the builds of the rigid flights
+  // themselves, 322 of them (4 with the thrash).
+  auto builds = [](bool rigid) {
+    SceneConfig c = stream_50um(100, 10.0, 4.0);
+    c.run.seed = 1;
+    c.run.rigid_flight = rigid;
+    resolve(c);
+    Deposition d(c);
+    d.stop_at(0.04);
+    d.run();
+    return std::pair{d.stats().list_builds, d.stats().rigid_flights};
+  };
+  const auto [with_rigid, rigid_count] = builds(true);
+  const auto [without_rigid, none] = builds(false);
+  INFO(with_rigid << " list builds with rigid flights (" << rigid_count << " of them), " << without_rigid
+                  << " without");
+  CHECK(none == 0);
+  CHECK(rigid_count > 0);  // the rigid flights are in the run, so the test can see the thrash
+  CHECK(static_cast<double>(with_rigid) < 3.0 * static_cast<double>(without_rigid));
+}
