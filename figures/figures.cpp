@@ -26,6 +26,7 @@
 #include "analysis/report.hpp"
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
+#include "workflow/costs.hpp"
 #include "workflow/gnuplot.hpp"
 #include "workflow/sweep.hpp"
 #include "workflow/sweep_runner.hpp"
@@ -70,6 +71,7 @@ struct Context {
   double min_ad = 0.0;  // cases with Ad below this are left out (0: none)
   std::map<std::string, std::pair<workflow::SweepPlan, fs::path>> ran;  // plan name → (plan, its run folder)
   std::map<std::string, std::vector<std::string>> plan_notes;  // plan name → what --min-ad left out, the ΔU check
+  workflow::CostRecord costs;  // the recorded costs of cases (PLANS/costs.json), for the estimate before each plan
   std::set<std::string> used;                                  // the plans the current figure asked for
   std::vector<std::string> notes;                              // the current figure's other notes (gnuplot failures)
 
@@ -91,7 +93,11 @@ struct Context {
     std::stable_sort(all.begin(), all.end(), [](const workflow::SweepCase* a, const workflow::SweepCase* b) {
       return case_ad(*a) < case_ad(*b);
     });
-    const workflow::CaseRun r = workflow::run_cases(p, all, dir, jobs, "  ");
+    const workflow::CaseRun r = workflow::run_cases(p, all, dir, jobs, "  ", true, &costs);
+    // The costs of this folder's finished cases, for a later estimate (docs/sweeps.md, "Estimates").
+    workflow::CostRecord measured = workflow::read_costs(dir / "costs.json");
+    workflow::add_finished(measured, p, dir);
+    workflow::write_costs(measured, dir / "costs.json");
     if (!r.failed.empty())
       throw std::runtime_error("plan " + name + ": " + std::to_string(r.failed.size()) + " case(s) failed (logs in " +
                                dir.string() + "/cases/*/deposit.log)");
@@ -813,6 +819,7 @@ json make(const Options& o) {
   cx.quick = o.quick;
   cx.min_ad = o.min_ad;
   cx.jobs = o.jobs;
+  cx.costs = workflow::read_costs(cx.plans / "costs.json");
   // The folder's index: the figures made now replace their entries, the others stay as an earlier run into the
   // same folder left them (each entry says with which --quick and --min-ad it was made, and what was left out).
   std::map<std::string, json> entries;

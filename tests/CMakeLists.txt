@@ -16,7 +16,7 @@ function(adem_test name label)
   catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES LABELS ${label})
 endfunction()
 
-foreach(sub contact twobody core scene io equilibrium analysis validation cli bench stress)
+foreach(sub contact twobody core scene io equilibrium analysis workflow validation cli bench stress)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

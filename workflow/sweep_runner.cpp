@@ -125,7 +125,7 @@ void print_table(const SweepPlan& plan, const fs::path& out) {
 }
 
 CaseRun run_cases(const SweepPlan& plan, const std::vector<const SweepCase*>& cases,
-                  const fs::path& out, int jobs, const std::string& prefix, bool announce) {
+                  const fs::path& out, int jobs, const std::string& prefix, bool announce, const CostRecord* costs) {
   CaseRun r;
   std::vector<const SweepCase*> todo;
   for (const auto* c : cases) {
@@ -140,6 +140,12 @@ CaseRun run_cases(const SweepPlan& plan, const std::vector<const SweepCase*>& ca
     std::printf("%splan %s: %zu cases, %zu here, %d already finished, %zu to run on %d job%s\n", prefix.c_str(),
                 plan.name.c_str(), plan.cases.size(), cases.size(), r.finished_before, todo.size(), jobs,
                 jobs == 1 ? "" : "s");
+  if (announce && costs != nullptr && !todo.empty()) {
+    const Estimate e = estimate(todo, *costs, jobs);
+    constexpr double worth_saying_s = 60.0;  // a run shorter than a minute needs no estimate
+    if (e.wall_s > worth_saying_s || e.recorded < e.cases)
+      std::printf("%s  %s\n", prefix.c_str(), describe(e, jobs).c_str());
+  }
   std::fflush(stdout);
   const fs::path exe = self_executable();
   using clock = std::chrono::steady_clock;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "workflow/costs.hpp"
 #include "workflow/sweep.hpp"
 
 namespace adem::workflow {
@@ -28,8 +29,11 @@ struct CaseRun {
 // `prefix`. A failed case is reported (the last line of its log) and the others go on. A case that stopped at its
 // time limit before it came to rest has a result marked converged: false; it is listed in not_at_rest, whether it
 // ran now or before.
+// With `costs`, the announcement is followed by the estimate of the cases to run (workflow/costs.hpp) when it
+// exceeds a minute or some case has no recorded cost.
 CaseRun run_cases(const SweepPlan& plan, const std::vector<const SweepCase*>& cases,
-                  const std::filesystem::path& out, int jobs, const std::string& prefix, bool announce = true);
+                  const std::filesystem::path& out, int jobs, const std::string& prefix, bool announce = true,
+                  const CostRecord* costs = nullptr);
 
 // The merged rows as a fixed-width table on stdout.
 void print_table(const SweepPlan& plan, const std::filesystem::path& out);

@@ -25,6 +25,7 @@
 #include "commands.hpp"
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
+#include "workflow/costs.hpp"
 #include "workflow/sweep_runner.hpp"
 #include "workflow/sweep.hpp"
 
@@ -43,7 +44,19 @@ struct SweepOptions {
   bool merge = false;
   bool partial = false;
   bool quick = false;
+  std::string record_costs;
 };
+
+// The costs of the folder's finished cases to OUT/costs.json, and with --record-costs into that file too
+// (docs/sweeps.md, "Estimates").
+void record(const workflow::SweepPlan& plan, const fs::path& out, const std::string& also) {
+  for (const fs::path& file : {out / "costs.json", fs::path(also)}) {
+    if (file.empty()) continue;
+    workflow::CostRecord r = workflow::read_costs(file);
+    workflow::add_finished(r, plan, out);
+    workflow::write_costs(r, file);
+  }
+}
 
 void run_sweep(const SweepOptions& o) {
   if (o.plan.empty()) throw InputError("plan", "is required (a sweep plan, e.g. validation/plans/smoke.toml)");
@@ -73,6 +86,11 @@ void run_sweep(const SweepOptions& o) {
       if (o.case_index >= 0 ? c.index != o.case_index : c.index % rank.size != rank.rank) continue;
       mine.push_back(&c);
     }
+  // The estimate from the costs recorded beside the plan (validation/plans/costs.json for the project's plans);
+  // both records are read before anything is written.
+  const workflow::CostRecord known = workflow::read_costs(fs::path(o.plan).parent_path() / "costs.json");
+  if (!o.record_costs.empty()) workflow::read_costs(o.record_costs);
+  workflow::read_costs(out / "costs.json");
   fs::create_directories(out);
   if (rank.rank == 0 && o.case_index < 0) {
     std::ifstream plan_in(o.plan);
@@ -88,11 +106,13 @@ void run_sweep(const SweepOptions& o) {
     if (missing.size() > 20) list += " ...";
     std::printf("merged %zu of %d cases into %s/summary-partial.{csv,json}%s%s\n", plan.cases.size() - missing.size(),
                 total, out.c_str(), missing.empty() ? "" : "; not finished: ", list.c_str());
+    record(plan, out, o.record_costs);
     return;
   }
   const int jobs = o.jobs > 0 ? o.jobs
                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / rank.size);
-  const workflow::CaseRun run = workflow::run_cases(plan, mine, out, o.merge ? 1 : jobs, prefix, !o.merge);
+  const workflow::CaseRun run = workflow::run_cases(plan, mine, out, o.merge ? 1 : jobs, prefix, !o.merge, &known);
+  record(plan, out, o.record_costs);
   const auto missing = workflow::write_summary(plan, out);
   if (missing.empty()) {
     workflow::print_table(plan, out);
@@ -124,6 +144,8 @@ void register_sweep(CLI::App& app) {
   c->add_flag("--partial", o->partial,
               "With --merge: write the cases finished so far to summary-partial.{csv,json} (whatever is missing)")
       ->needs(merge);
+  c->add_option("--record-costs", o->record_costs,
+                "Also add the wall times of the finished cases to this cost record (e.g. validation/plans/costs.json)");
   c->callback([o] { run_sweep(*o); });
 }
 

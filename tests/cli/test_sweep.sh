@@ -142,5 +142,32 @@ printf '[plan]\nstream_below_ad = -1\n' > "$work/mode2.toml"
 if "$adem" sweep --plan "$work/mode2.toml" --list > /dev/null 2> "$work/mode2.err"; then ko "stream_below_ad = -1 accepted"
 else [ "$(wc -l < "$work/mode2.err")" = 1 ] && grep -q "plan.stream_below_ad" "$work/mode2.err" && ok || ko "stream_below_ad error: $(cat "$work/mode2.err")"; fi
 
+# 7. costs (docs/sweeps.md, "Estimates"): a sweep records its finished cases in OUT/costs.json; a record beside the
+#    plan gives the estimate before the run (here 4 cases recorded at 100 s on 2 jobs: 200 s, "3 min"); a bad record is one
+#    line before anything is written.
+python3 - "$work/local/costs.json" <<'PY' || ko "costs.json of the local sweep: not 4 cases with wall times"
+import json, sys
+c = json.load(open(sys.argv[1]))["cases"]
+assert len(c) == 4 and all(v["wall_time_s"] >= 0 and v["plan"] == "smoke" for v in c.values())
+PY
+mkdir -p "$work/costplans"
+cp "$plans/smoke.toml" "$work/costplans/"
+python3 - "$work/local/costs.json" "$work/costplans/costs.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+for v in r["cases"].values(): v["wall_time_s"] = 100.0
+json.dump(r, open(sys.argv[2], "w"))
+PY
+"$adem" sweep --plan "$work/costplans/smoke.toml" --out "$work/costed" --jobs 2 > "$work/costed.log" 2>&1
+grep -q "estimate from recorded costs: 3 min on 2 jobs (7 min summed over 4 of 4 cases" "$work/costed.log" && ok \
+  || ko "estimate: $(head -3 "$work/costed.log")"
+echo '{"format": "other"}' > "$work/costplans/costs.json"
+if "$adem" sweep --plan "$work/costplans/smoke.toml" --out "$work/badcost" > /dev/null 2> "$work/badcost.err"; then
+  ko "a bad cost record was accepted"
+else
+  [ "$(wc -l < "$work/badcost.err")" = 1 ] && grep -q "costs.json is not a cost record" "$work/badcost.err" \
+    && [ ! -e "$work/badcost" ] && ok || ko "bad cost record: $(cat "$work/badcost.err")"
+fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
