@@ -36,6 +36,7 @@
 #include "dem/io/atomic_file.hpp"
 #include "dem/scene/deposition.hpp"
 #include "dem/twobody/experiments.hpp"
+#include "workflow/costs.hpp"
 #include "workflow/run_summary.hpp"
 
 namespace adem::bench {
@@ -359,10 +360,15 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
     }
     if (!cached) missing.push_back(k);
   }
+  std::atomic<bool> ref_estimated{false};  // after the first reference run: its wall time for every missing seed
   const std::vector<RunResult> computed = run_parallel(missing, o.jobs, [&](int k) {
     RunResult r = run_one(base, m.reference, k, m.phi_reading, made_by);
     io::write_text_atomically(cache_of(k), json{{"config", json::parse(identity_of(k))}, {"run", to_json(r)}}.dump() + "\n");
     say("  reference seed " + std::to_string(k) + ": " + fmt("%.1f", r.wall) + " s (cpu " + fmt("%.1f", r.cpu) + " s)");
+    const double ref_total = r.wall * static_cast<double>(missing.size()) / std::max(1, o.jobs);
+    if (ref_total > workflow::estimate_worth_saying_s && !ref_estimated.exchange(true))
+      say("  estimate: " + std::to_string(missing.size()) + " reference seeds on " + std::to_string(o.jobs) +
+          " jobs, about " + workflow::duration_text(ref_total) + " (then the settings)");
     return r;
   });
   for (std::size_t i = 0; i < missing.size(); ++i) ref[static_cast<std::size_t>(missing[i] - 1)] = computed[i];
@@ -382,12 +388,29 @@ json run_matrix(const Options& o, const io::Provenance& made_by, const Report& r
   const int n_settings = static_cast<int>(m.settings.size());
   std::vector<int> items;  // seed-major: item = (seed - 1) * n_settings + setting
   for (int i = 0; i < m.seeds * n_settings; ++i) items.push_back(i);
+  // The estimate of the whole matrix, once the first seed has run every setting: that seed's wall times summed,
+  // times the seeds, over the jobs (the seeds of one scene cost alike on average; the first is one sample of them).
+  std::mutex first_mutex;
+  int first_left = n_settings;
+  double first_wall = 0.0;
+  const auto t_settings = std::chrono::steady_clock::now();
   const std::vector<RunResult> done = run_parallel(items, o.jobs, [&](int i) {
     const Setting& st = m.settings[static_cast<std::size_t>(i % n_settings)];
     const int k = i / n_settings + 1;
     RunResult r = run_one(base, st.sets, k, m.phi_reading, made_by);
     say("  " + st.name + " seed " + std::to_string(k) + ": " + fmt("%.2f", r.wall) + " s (cpu " + fmt("%.2f", r.cpu) +
         " s)");
+    if (k == 1) {
+      const std::lock_guard<std::mutex> lock(first_mutex);
+      first_wall += r.wall;
+      const double total = first_wall * m.seeds / std::max(1, o.jobs);
+      if (--first_left == 0 && total > workflow::estimate_worth_saying_s) {
+        const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_settings).count();
+        say("  estimate: the settings of seed 1 took " + workflow::duration_text(first_wall) + " of wall summed; " +
+            std::to_string(m.seeds) + " seeds on " + std::to_string(o.jobs) + " jobs, about " +
+            workflow::duration_text(std::max(0.0, total - spent)) + " more");
+      }
+    }
     return r;
   });
   for (int i = 0; i < m.seeds * n_settings; ++i)

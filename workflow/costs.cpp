@@ -19,7 +19,9 @@ namespace {
 
 constexpr const char* format_name = "adem case costs 1";
 
-std::string minutes(double s) {
+}  // namespace
+
+std::string duration_text(double s) {
   char buf[32];
   if (s < 90.0)
     std::snprintf(buf, sizeof buf, "%.0f s", s);
@@ -29,8 +31,6 @@ std::string minutes(double s) {
     std::snprintf(buf, sizeof buf, "%.1f h", s / 3600.0);
   return buf;
 }
-
-}  // namespace
 
 std::string case_key(const scene::SceneConfig& resolved) {
   // FNV-1a, 64 bit: offset basis 14695981039346656037, prime 1099511628211.
@@ -127,11 +127,11 @@ std::string describe(const Estimate& e, int jobs) {
   std::string s;
   if (e.recorded > 0) {
     s = "estimate from recorded costs: ";
-    s += minutes(e.wall_s);
+    s += duration_text(e.wall_s);
     s += " on ";
     s += std::to_string(jobs);
     s += jobs == 1 ? " job (" : " jobs (";
-    s += minutes(e.summed_s);
+    s += duration_text(e.summed_s);
     s += " summed over ";
     s += std::to_string(e.recorded);
     s += " of ";
@@ -146,7 +146,7 @@ std::string describe(const Estimate& e, int jobs) {
         s += c.label;
       }
       s += " (";
-      s += minutes(e.longest[k].second);
+      s += duration_text(e.longest[k].second);
       s += ")";
     }
     s += ")";

@@ -15,6 +15,12 @@
 
 namespace adem::workflow {
 
+// Work expected to take less than this is started without an estimate [s].
+inline constexpr double estimate_worth_saying_s = 60.0;
+
+// A duration as an estimate reads it: "45 s", "12 min", "2.5 h".
+std::string duration_text(double seconds);
+
 // 16 hex digits: FNV-1a (64 bit) of the scene identity of a resolved configuration.
 std::string case_key(const scene::SceneConfig& resolved);
 

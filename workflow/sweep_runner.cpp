@@ -142,8 +142,7 @@ CaseRun run_cases(const SweepPlan& plan, const std::vector<const SweepCase*>& ca
                 jobs == 1 ? "" : "s");
   if (announce && costs != nullptr && !todo.empty()) {
     const Estimate e = estimate(todo, *costs, jobs);
-    constexpr double worth_saying_s = 60.0;  // a run shorter than a minute needs no estimate
-    if (e.wall_s > worth_saying_s || e.recorded < e.cases)
+    if (e.wall_s > estimate_worth_saying_s || e.recorded < e.cases)
       std::printf("%s  %s\n", prefix.c_str(), describe(e, jobs).c_str());
   }
   std::fflush(stdout);
