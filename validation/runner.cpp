@@ -17,16 +17,22 @@ bool CaseResult::pass() const {
   return !checks.empty();
 }
 
-std::vector<CaseResult> run(bool quick, const std::string& only) {
+std::vector<CaseResult> run(bool quick, const std::string& only, const Progress& progress) {
   std::vector<CaseResult> out;
-  bool found = only.empty();
+  std::vector<const Case*> chosen;
   for (const auto& c : cases()) {
     if (!only.empty() && c.name != only) continue;
     if (only.empty() && quick && !c.quick) continue;
-    found = true;
+    chosen.push_back(&c);
+  }
+  const bool found = only.empty() || !chosen.empty();
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    const Case& c = *chosen[k];
+    if (progress) progress(c.name, nullptr, k + 1, chosen.size());
     const auto t0 = std::chrono::steady_clock::now();
     CaseResult r{c.name, c.description, c.run(quick), 0.0};
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (progress) progress(c.name, &r, k + 1, chosen.size());
     out.push_back(std::move(r));
   }
   if (!found) {

@@ -25,7 +25,19 @@ void run_validate(const ValidateOptions& o) {
       std::printf("%-26s %s%s\n", c.name.c_str(), c.description.c_str(), c.quick ? "" : " (full only)");
     return;
   }
-  const auto results = validation::run(o.quick, o.only);
+  // Without --quick, a line on stderr as each case starts and ends: the deposition cases take minutes each (the
+  // quick set, a fraction of a second in all, prints only its table).
+  const auto progress = [](const std::string& name, const validation::CaseResult* r, std::size_t k, std::size_t n) {
+    if (r == nullptr) {
+      std::fprintf(stderr, "[%zu/%zu] %s ...\n", k, n, name.c_str());
+    } else {
+      std::size_t passed = 0;
+      for (const auto& c : r->checks) passed += c.pass ? 1 : 0;
+      std::fprintf(stderr, "[%zu/%zu] %s: %zu of %zu checks pass (%.1f s)\n", k, n, name.c_str(), passed,
+                   r->checks.size(), r->seconds);
+    }
+  };
+  const auto results = validation::run(o.quick, o.only, o.quick ? validation::Progress{} : progress);
   std::cout << validation::table(results);
   std::size_t checks = 0, failed = 0;
   double seconds = 0.0;
