@@ -1,0 +1,136 @@
+#include "validation/held_out.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "dem/common/error.hpp"
+#include "dem/io/atomic_file.hpp"
+#include "dem/scene/deposition.hpp"
+#include "dem/scene/packing_file.hpp"
+#include "workflow/run_summary.hpp"
+
+namespace adem::validation {
+
+namespace fs = std::filesystem;
+using PaperCase = analysis::paper::Table3Row;
+
+namespace {
+
+std::string source_of(const PaperCase& pc) {
+  const std::string l = pc.label;
+  if (l == "a") return "Table 1 row 1 = Table 3 a";
+  if (l == "b") return "Table 1 row 3 = Table 3 b";
+  if (l == "c") return "Table 1 row 5 = Table 3 c";
+  return "Table 3 " + l;
+}
+
+// The plan's case of this label (its first seed), checked to be built for the paper's Ad.
+const workflow::SweepCase& plan_case(const workflow::SweepPlan& plan, const fs::path& file, const PaperCase& pc) {
+  for (const auto& c : plan.cases)
+    if (c.label == pc.label) {
+      if (!c.adhesion_target || std::abs(*c.adhesion_target / pc.ad - 1.0) > 1e-9)
+        throw InputError("plans", file.string() + ": case " + pc.label + " is not built for Ad = " +
+                                      std::to_string(pc.ad) + " (adhesion_parameter)");
+      return c;
+    }
+  throw InputError("plans", file.string() + " has no case " + pc.label);
+}
+
+// The plan's scene of the case (its keys in the plan's order, the seed aside), then the overrides, then the
+// calibrated (E, e), N and the seed.
+scene::SceneConfig case_config(const HeldOutOptions& o, const workflow::SweepCase& pcase,
+                               const analysis::calibration::Result& r, std::int64_t seed) {
+  scene::SceneConfig cfg;
+  for (const auto& [key, value] : pcase.overrides)
+    if (key != "run.seed") scene::apply_override(cfg, key + "=" + value);
+  for (const auto& s : o.sets) scene::apply_override(cfg, s);
+  cfg.material.youngs_modulus = r.youngs_modulus;
+  cfg.material.restitution = r.restitution;
+  cfg.deposition.count = o.count;
+  cfg.run.seed = seed;
+  scene::resolve(cfg);
+  return cfg;
+}
+
+}  // namespace
+
+nlohmann::json HeldOutRow::to_json() const {
+  return {{"case", paper->label},
+          {"source", source},
+          {"in_calibration", std::string(paper->label) == "a"},
+          {"particle_radius", particle_radius},
+          {"work_of_adhesion", work_of_adhesion},
+          {"adhesion_parameter", paper->ad},
+          {"velocity", velocity},
+          {"volume_fraction", volume_fraction},
+          {"coordination_number", coordination},
+          {"paper_volume_fraction", paper->volume_fraction},
+          {"paper_coordination_number", paper->coordination},
+          {"runs", runs}};
+}
+
+std::function<std::vector<HeldOutRow>(const std::function<void(const HeldOutRow&)>&)> held_out(
+    const HeldOutOptions& o, const analysis::calibration::Result& calibrated, const io::Provenance& made_by) {
+  if (o.count < 1) throw InputError("count", "must be >= 1, got " + std::to_string(o.count));
+  if (o.seeds.empty()) throw InputError("seeds", "needs at least one seed");
+  for (auto s : o.seeds)
+    if (s < 0) throw InputError("seeds", "must be >= 0, got " + std::to_string(s));
+  const fs::path file = o.plans / "table3.toml";
+  if (!fs::exists(file)) throw InputError("plans", "no plan " + file.string());
+  auto plan = std::make_shared<const workflow::SweepPlan>(workflow::load_plan(file));
+  const auto& paper = analysis::paper::table3;
+  for (const auto& l : o.cases)
+    if (std::none_of(std::begin(paper), std::end(paper), [&](const PaperCase& pc) { return l == pc.label; }))
+      throw InputError("cases", "unknown case '" + l + "' (one of a, b, c, d, e, f, g)");
+  for (const auto& pc : paper) (void)case_config(o, plan_case(*plan, file, pc), calibrated, o.seeds.front());
+
+  return [o, calibrated, made_by, plan, file](const std::function<void(const HeldOutRow&)>& each) {
+    std::vector<HeldOutRow> rows;
+    for (const auto& pc : analysis::paper::table3) {
+      if (!o.cases.empty() && std::find(o.cases.begin(), o.cases.end(), pc.label) == o.cases.end()) continue;
+      const workflow::SweepCase& pcase = plan_case(*plan, file, pc);
+      HeldOutRow row;
+      row.paper = &pc;
+      row.source = source_of(pc);
+      row.runs = nlohmann::json::array();
+      double phi_sum = 0.0, z_sum = 0.0;
+      for (auto seed : o.seeds) {
+        const scene::SceneConfig cfg = case_config(o, pcase, calibrated, seed);
+        row.velocity = cfg.deposition.velocity;
+        row.particle_radius = cfg.particle.radius;
+        row.work_of_adhesion = cfg.material.work_of_adhesion;
+        scene::Deposition dep(cfg);
+        const auto t0 = std::chrono::steady_clock::now();
+        const bool converged = dep.run({}, {});
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const nlohmann::json s = workflow::run_summary(dep, wall, made_by);
+        if (!o.out.empty()) {
+          const fs::path dir = o.out / "verify" / (std::string(pc.label) + "-seed" + std::to_string(seed));
+          fs::create_directories(dir);
+          io::write_text_atomically(dir / "case.toml", scene::to_toml(cfg));
+          scene::write_packing(dir / "packing.h5", dep, made_by);
+          io::write_text_atomically(dir / "summary.json", s.dump(2) + "\n");
+        }
+        const double phi = s.value("volume_fraction", 0.0), z = s.value("coordination_number", 0.0);
+        phi_sum += phi;
+        z_sum += z;
+        row.wall_time_s += wall;
+        row.runs.push_back({{"seed", seed},
+                            {"volume_fraction", phi},
+                            {"coordination_number", z},
+                            {"converged", converged},
+                            {"wall_time_s", wall}});
+      }
+      const double n = static_cast<double>(o.seeds.size());
+      row.volume_fraction = phi_sum / n;
+      row.coordination = z_sum / n;
+      if (each) each(row);
+      rows.push_back(std::move(row));
+    }
+    return rows;
+  };
+}
+
+}  // namespace adem::validation

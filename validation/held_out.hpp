@@ -1,0 +1,44 @@
+#pragma once
+// The held-out verification of a calibration (adem calibrate --verify; docs/parameters.md): the paper's packings
+// not used in the fit (Table 1 with N = 1000 and L = 20 r_p, whose rows 1, 3, 5 are Table 3's a, b, c, and Table 3
+// a-g), deposited at the calibrated (E, e) and compared with the paper's φ and Z. Table 3 gives Ad only: the
+// scenes (r_p, ω, U0 from Ad) are those of validation/plans/table3.toml, the plan `adem figure table3` runs, so the
+// held-out comparison and the reproduced Table 3 are the same packings.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/calibration.hpp"
+#include "analysis/paper.hpp"
+#include "dem/io/provenance.hpp"
+#include "workflow/sweep.hpp"
+
+namespace adem::validation {
+
+struct HeldOutOptions {
+  std::filesystem::path plans;             // holds table3.toml
+  std::vector<std::string> cases;          // labels to run (empty: all seven)
+  std::vector<std::int64_t> seeds{1, 2};
+  std::int64_t count = 1000;               // N of every run
+  std::vector<std::string> sets;           // scene overrides ("key=value") after the plan's keys
+  std::filesystem::path out;               // when set: OUT/verify/<case>-seed<k>/{case.toml,packing.h5,summary.json}
+};
+
+struct HeldOutRow {
+  const analysis::paper::Table3Row* paper = nullptr;
+  std::string source;                     // "Table 1 row 1 = Table 3 a", "Table 3 d", ...
+  double particle_radius = 0.0, work_of_adhesion = 0.0, velocity = 0.0;
+  double volume_fraction = 0.0, coordination = 0.0, wall_time_s = 0.0;  // seed means; wall summed
+  nlohmann::json runs;                    // per seed: seed, volume_fraction, coordination_number, converged, wall
+  nlohmann::json to_json() const;
+};
+
+// Loads the plan and checks the options and every case's scene (InputError naming the option) before anything runs;
+// the returned function then deposits the chosen cases in Table 3's order, telling `each` of every row as it is done.
+std::function<std::vector<HeldOutRow>(const std::function<void(const HeldOutRow&)>& each)> held_out(
+    const HeldOutOptions& o, const analysis::calibration::Result& calibrated, const io::Provenance& made_by);
+
+}  // namespace adem::validation
