@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <sstream>
 
 #include "dem/common/check.hpp"
 #include "dem/contact/jkr.hpp"
@@ -132,6 +134,40 @@ std::vector<VerificationPoint> verify_line(const twobody::PairSetup& s, Mechanis
     }
   }
   return out;
+}
+
+VerificationTally tally(const std::vector<VerificationPoint>& points, Mechanism m) {
+  VerificationTally t;
+  for (const auto& v : points) {
+    if (v.mechanism != m) continue;
+    ++t.points;
+    t.held += v.outcome.held ? 1 : 0;
+    t.agree += v.agrees() ? 1 : 0;
+    if (!v.expect_hold && v.outcome.flagged) {
+      const double onset = v.outcome.flag_load / v.line_force - 1.0;
+      t.onset_min = t.flagged_failures == 0 ? onset : std::min(t.onset_min, onset);
+      t.onset_max = t.flagged_failures == 0 ? onset : std::max(t.onset_max, onset);
+      ++t.flagged_failures;
+    }
+  }
+  return t;
+}
+
+std::string verification_csv(const std::vector<VerificationPoint>& points, double r1) {
+  constexpr double deg = std::numbers::pi / 180.0;
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "mechanism,theta_deg,line_force_n,fraction,expected,outcome,agrees,flagged,flag_load_over_line,moved,broken,"
+         "displacement_over_r1,final_angle_deg,final_speed_m_s,steps\n";
+  for (const auto& v : points) {
+    const auto& o = v.outcome;
+    csv << to_string(v.mechanism) << ',' << v.theta / deg << ',' << v.line_force << ',' << v.fraction << ','
+        << (v.expect_hold ? "hold" : "fail") << ',' << (o.held ? "held" : "failed") << ',' << (v.agrees() ? 1 : 0)
+        << ',' << o.flagged << ',' << (o.flagged ? o.flag_load / v.line_force : 0.0) << ',' << o.moved << ','
+        << o.broken << ',' << o.displacement / r1 << ',' << o.final_angle / deg << ',' << o.final_speed << ','
+        << o.steps << "\n";
+  }
+  return csv.str();
 }
 
 }  // namespace adem::equilibrium

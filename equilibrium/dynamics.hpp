@@ -78,4 +78,18 @@ std::vector<double> verification_angles(const twobody::PairSetup& s, Mechanism m
 std::vector<VerificationPoint> verify_line(const twobody::PairSetup& s, Mechanism m, const std::vector<double>& thetas,
                                            double margin = 0.1, bool compliant = false, const DemOptions& o = {});
 
+// The tally of a verification for one mechanism: its points, how many held, how many agree with the solver, and
+// over the points expected to fail whose law flagged, the range of the flag's onset relative to the line
+// (flag load / line force - 1).
+struct VerificationTally {
+  int points = 0, held = 0, agree = 0;
+  int flagged_failures = 0;
+  double onset_min = 0.0, onset_max = 0.0;  // valid when flagged_failures > 0
+};
+VerificationTally tally(const std::vector<VerificationPoint>& points, Mechanism m);
+
+// The points as CSV, one row each after the header (mechanism, θ in degrees, the line, the fraction, expected and
+// observed outcome, the flag and its onset over the line, the final displacement over r1 and angle in degrees).
+std::string verification_csv(const std::vector<VerificationPoint>& points, double r1);
+
 }  // namespace adem::equilibrium

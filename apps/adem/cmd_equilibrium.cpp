@@ -285,34 +285,20 @@ void run_verify(const VerifyCli& c) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  std::ostringstream csv;
-  csv.precision(10);
-  csv << "mechanism,theta_deg,line_force_n,fraction,expected,outcome,agrees,flagged,flag_load_over_line,moved,broken,"
-         "displacement_over_r1,final_angle_deg,final_speed_m_s,steps\n";
   int agree = 0;
-  json rows = json::array();
-  json summary = json::object();
-  for (const auto& v : all) {
-    const auto& o = v.outcome;
-    agree += v.agrees();
-    csv << eq::to_string(v.mechanism) << ',' << v.theta / deg << ',' << v.line_force << ',' << v.fraction << ','
-        << (v.expect_hold ? "hold" : "fail") << ',' << (o.held ? "held" : "failed") << ',' << (v.agrees() ? 1 : 0)
-        << ',' << o.flagged << ',' << (o.flagged ? o.flag_load / v.line_force : 0.0) << ',' << o.moved << ','
-        << o.broken << ',' << o.displacement / s.sphere_i.radius << ',' << o.final_angle / deg << ',' << o.final_speed
-        << ',' << o.steps << "\n";
-    auto& sm = summary[eq::to_string(v.mechanism)];
-    if (sm.is_null()) sm = json::object();
-    sm["points"] = sm.value("points", 0) + 1;
-    sm["held"] = sm.value("held", 0) + (o.held ? 1 : 0);
-    sm["agree"] = sm.value("agree", 0) + (v.agrees() ? 1 : 0);
-    if (!v.expect_hold && o.flagged) {
-      const double dev = o.flag_load / v.line_force - 1.0;
-      sm["onset_min"] = std::min(sm.value("onset_min", 1.0), dev);
-      sm["onset_max"] = std::max(sm.value("onset_max", -1.0), dev);
+  json summary = json::object();  // by mechanism name
+  for (auto mech : mechs) {
+    const eq::VerificationTally t = eq::tally(all, mech);
+    agree += t.agree;
+    json sm = {{"points", t.points}, {"held", t.held}, {"agree", t.agree}};
+    if (t.flagged_failures > 0) {
+      sm["onset_min"] = t.onset_min;
+      sm["onset_max"] = t.onset_max;
     }
+    summary[eq::to_string(mech)] = sm;
   }
   const fs::path dir = c.out;
-  io::write_text_atomically(dir / "verification.csv", csv.str());
+  io::write_text_atomically(dir / "verification.csv", eq::verification_csv(all, s.sphere_i.radius));
   json j;
   j["setup"] = to_json(s);
   j["margin"] = c.margin;

@@ -1,6 +1,7 @@
 adem_test(test_equilibrium unit adem_equilibrium SOURCES
   test_balance.cpp
   test_solver.cpp
+  test_tally.cpp
 )
 adem_test(test_equilibrium_dem validation adem_equilibrium SOURCES
   test_dem.cpp
