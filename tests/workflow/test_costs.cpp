@@ -74,7 +74,7 @@ TEST_CASE("the estimate schedules the recorded cases in order on the first free 
   CHECK_THAT(describe(none, 2), Catch::Equals("5 of 5 cases without a recorded cost (no estimate)"));
 }
 
-TEST_CASE("a cost record: the finished cases of a sweep folder, written and read back; a bad file refused",
+TEST_CASE("a cost record: the finished cases of a sweep folder, written and read back, and a bad file refused",
           "[costs]") {
   const fs::path out = fresh("folder");
   SweepPlan plan;
