@@ -75,24 +75,40 @@ struct Context {
   std::set<std::string> used;                                  // the plans the current figure asked for
   std::vector<std::string> notes;                              // the current figure's other notes (gnuplot failures)
 
-  // Runs (or reuses) a plan and returns it with its folder.
-  const std::pair<workflow::SweepPlan, fs::path>& plan(const std::string& name) {
-    used.insert(name);
-    if (auto it = ran.find(name); it != ran.end()) return it->second;
-    const fs::path file = plans / (name + ".toml");
-    workflow::SweepPlan p = workflow::load_plan(file, quick);
-    const fs::path dir = out / "runs" / (quick ? name + "-quick" : name);
+  std::vector<std::string> allowed;  // the plans the current figure declares
+
+  fs::path plan_dir(const std::string& name) const { return out / "runs" / (quick ? name + "-quick" : name); }
+
+  // A plan as the figures run it: its cases above --min-ad (and how many it had).
+  std::pair<workflow::SweepPlan, std::size_t> load(const std::string& name) const {
+    workflow::SweepPlan p = workflow::load_plan(plans / (name + ".toml"), quick);
     const std::size_t planned = p.cases.size();
     std::erase_if(p.cases, [&](const workflow::SweepCase& c) { return case_ad(c) < min_ad; });
-    // Lowest Ad first: the cost of a deposition grows steeply as Ad falls (docs/reproduction.md), and starting
-    // the longest runs first keeps the cores busy to the end (measured on the 38 cases of the φ(U0, ω) grid above
-    // Ad = 0.3 on two cores: the wall time was half the summed run times in this order, 1.11 times that in plan
-    // order). The packings do not depend on the order: each case is its own process with its own seed.
+    return {std::move(p), planned};
+  }
+
+  // Lowest Ad first: the cost of a deposition grows steeply as Ad falls (docs/reproduction.md), and starting
+  // the longest runs first keeps the cores busy to the end (measured on the 38 cases of the φ(U0, ω) grid above
+  // Ad = 0.3 on two cores: the wall time was half the summed run times in this order, 1.11 times that in plan
+  // order). The packings do not depend on the order: each case is its own process with its own seed.
+  static std::vector<const workflow::SweepCase*> run_order(const workflow::SweepPlan& p) {
     std::vector<const workflow::SweepCase*> all;
     for (const auto& c : p.cases) all.push_back(&c);
     std::stable_sort(all.begin(), all.end(), [](const workflow::SweepCase* a, const workflow::SweepCase* b) {
       return case_ad(*a) < case_ad(*b);
     });
+    return all;
+  }
+
+  // Runs (or reuses) a plan and returns it with its folder.
+  const std::pair<workflow::SweepPlan, fs::path>& plan(const std::string& name) {
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+      throw std::logic_error("figure asks for plan " + name + ", which its entry in the figure table does not list");
+    used.insert(name);
+    if (auto it = ran.find(name); it != ran.end()) return it->second;
+    auto [p, planned] = load(name);
+    const fs::path dir = plan_dir(name);
+    const std::vector<const workflow::SweepCase*> all = run_order(p);
     const workflow::CaseRun r = workflow::run_cases(p, all, dir, jobs, "  ", true, &costs);
     // The costs of this folder's finished cases, for a later estimate (docs/sweeps.md, "Estimates").
     workflow::CostRecord measured = workflow::read_costs(dir / "costs.json");
@@ -780,21 +796,30 @@ struct Figure {
   const char* name;
   const char* what;
   void (*make)(Context&, const fs::path&);
+  const char* plans;  // the plans it runs, space-separated (Context::plan refuses any other)
 };
 constexpr Figure figures[] = {
-    {"structure", "Fig. 1: packing structures and contact networks coloured by Z", fig_structure},
-    {"phi-u-omega", "Fig. 2: phi(U0, omega) for r_p = 1, 5, 10, 50 um", fig_phi_u_omega},
-    {"phi-ad", "Fig. 3: phi(Ad) with the fit phi_RCP - phi = alpha Ad^lambda", fig_phi_ad},
-    {"z-ad", "Fig. 4: Z(Ad) with the fit Z = a - b log10 Ad (Ad > 1)", fig_z_ad},
-    {"z-distribution", "Fig. 5: P(Z) of the Table 3 cases with normal fits", fig_z_distribution},
-    {"table3", "Table 3: phi, Z and the normal fit of P(Z) for cases a-g", fig_table3},
-    {"gr", "Fig. 6: g(r) of the Table 3 cases", fig_gr},
-    {"signed-forces", "Fig. 7: signed normal force networks and distributions (cases a, c, e, g)", fig_signed_forces},
-    {"unsigned-forces", "Fig. 8: unsigned normal/tangential P(f) with the tail fits", fig_unsigned_forces},
-    {"equilibrium", "Figs. 9, 10: force-balance schematic and two-particle equilibrium diagram", fig_equilibrium},
-    {"table1", "Table 1: L = 20 r_p vs 40 r_p", fig_table1},
-    {"profiles", "phi(z) profiles of one packing per regime (Table 3 a, c, e, f)", fig_profiles},
+    {"structure", "Fig. 1: packing structures and contact networks coloured by Z", fig_structure, "structure"},
+    {"phi-u-omega", "Fig. 2: phi(U0, omega) for r_p = 1, 5, 10, 50 um", fig_phi_u_omega, "phi-u-omega"},
+    {"phi-ad", "Fig. 3: phi(Ad) with the fit phi_RCP - phi = alpha Ad^lambda", fig_phi_ad, "phi-u-omega high-ad"},
+    {"z-ad", "Fig. 4: Z(Ad) with the fit Z = a - b log10 Ad (Ad > 1)", fig_z_ad, "phi-u-omega high-ad"},
+    {"z-distribution", "Fig. 5: P(Z) of the Table 3 cases with normal fits", fig_z_distribution, "table3"},
+    {"table3", "Table 3: phi, Z and the normal fit of P(Z) for cases a-g", fig_table3, "table3"},
+    {"gr", "Fig. 6: g(r) of the Table 3 cases", fig_gr, "table3"},
+    {"signed-forces", "Fig. 7: signed normal force networks and distributions (cases a, c, e, g)", fig_signed_forces,
+     "table3"},
+    {"unsigned-forces", "Fig. 8: unsigned normal/tangential P(f) with the tail fits", fig_unsigned_forces, "table3"},
+    {"equilibrium", "Figs. 9, 10: force-balance schematic and two-particle equilibrium diagram", fig_equilibrium, ""},
+    {"table1", "Table 1: L = 20 r_p vs 40 r_p", fig_table1, "table1"},
+    {"profiles", "phi(z) profiles of one packing per regime (Table 3 a, c, e, f)", fig_profiles, "table3"},
 };
+
+std::vector<std::string> words_of(const char* list) {
+  std::vector<std::string> out;
+  std::istringstream in(list);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
 
 }  // namespace
 
@@ -835,6 +860,36 @@ json make(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   // What every figure's phi and Z are (docs/reproduction.md, "The protocol" and "Which reading of the slab").
   std::printf("%s\n", caption().c_str());
+  // The estimate of the whole command: every plan the chosen figures run, one after another (docs/sweeps.md,
+  // "Estimates"); each plan prints its own again when it starts.
+  {
+    std::vector<std::string> names;
+    for (const auto* f : chosen)
+      for (const auto& n : words_of(f->plans))
+        if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+    std::vector<workflow::SweepPlan> loaded;  // kept while the estimate points into them
+    loaded.reserve(names.size());
+    workflow::Estimate total;
+    for (const auto& n : names) {
+      loaded.push_back(cx.load(n).first);
+      std::vector<const workflow::SweepCase*> todo;
+      for (const auto* c : Context::run_order(loaded.back()))
+        if (!workflow::case_finished(cx.plan_dir(n), *c)) todo.push_back(c);
+      const workflow::Estimate e = workflow::estimate(todo, cx.costs, cx.jobs);
+      total.cases += e.cases;
+      total.recorded += e.recorded;
+      total.summed_s += e.summed_s;
+      total.wall_s += e.wall_s;  // the plans run one after another
+      total.longest.insert(total.longest.end(), e.longest.begin(), e.longest.end());
+    }
+    std::stable_sort(total.longest.begin(), total.longest.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+    if (total.longest.size() > 3) total.longest.resize(3);
+    if (total.cases > 0 && (total.wall_s > workflow::estimate_worth_saying_s || total.recorded < total.cases))
+      std::printf("%zu plan%s, %zu cases to run; %s\n", names.size(), names.size() == 1 ? "" : "s", total.cases,
+                  workflow::describe(total, cx.jobs).c_str());
+    std::fflush(stdout);
+  }
   std::vector<std::string> said;
   for (const auto* f : chosen) {
     const fs::path dir = cx.out / f->name;
@@ -843,6 +898,7 @@ json make(const Options& o) {
     std::fflush(stdout);
     cx.used.clear();
     cx.notes.clear();
+    cx.allowed = words_of(f->plans);
     const auto t = std::chrono::steady_clock::now();
     f->make(cx, dir);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
