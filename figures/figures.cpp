@@ -111,9 +111,7 @@ struct Context {
     const std::vector<const workflow::SweepCase*> all = run_order(p);
     const workflow::CaseRun r = workflow::run_cases(p, all, dir, jobs, "  ", true, &costs);
     // The costs of this folder's finished cases, for a later estimate (docs/sweeps.md, "Estimates").
-    workflow::CostRecord measured = workflow::read_costs(dir / "costs.json");
-    workflow::add_finished(measured, p, dir);
-    workflow::write_costs(measured, dir / "costs.json");
+    workflow::record_finished(p, dir, dir / "costs.json");
     if (!r.failed.empty())
       throw std::runtime_error("plan " + name + ": " + std::to_string(r.failed.size()) + " case(s) failed (logs in " +
                                dir.string() + "/cases/*/deposit.log)");
@@ -869,23 +867,16 @@ json make(const Options& o) {
         if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
     std::vector<workflow::SweepPlan> loaded;  // kept while the estimate points into them
     loaded.reserve(names.size());
-    workflow::Estimate total;
+    std::vector<workflow::Estimate> parts;
     for (const auto& n : names) {
       loaded.push_back(cx.load(n).first);
       std::vector<const workflow::SweepCase*> todo;
       for (const auto* c : Context::run_order(loaded.back()))
         if (!workflow::case_finished(cx.plan_dir(n), *c)) todo.push_back(c);
-      const workflow::Estimate e = workflow::estimate(todo, cx.costs, cx.jobs);
-      total.cases += e.cases;
-      total.recorded += e.recorded;
-      total.summed_s += e.summed_s;
-      total.wall_s += e.wall_s;  // the plans run one after another
-      total.longest.insert(total.longest.end(), e.longest.begin(), e.longest.end());
+      parts.push_back(workflow::estimate(todo, cx.costs, cx.jobs));
     }
-    std::stable_sort(total.longest.begin(), total.longest.end(),
-                     [](const auto& a, const auto& b) { return a.second > b.second; });
-    if (total.longest.size() > 3) total.longest.resize(3);
-    if (total.cases > 0 && (total.wall_s > workflow::estimate_worth_saying_s || total.recorded < total.cases))
+    const workflow::Estimate total = workflow::one_after_another(parts);
+    if (workflow::worth_saying(total))
       std::printf("%zu plan%s, %zu cases to run; %s\n", names.size(), names.size() == 1 ? "" : "s", total.cases,
                   workflow::describe(total, cx.jobs).c_str());
     std::fflush(stdout);

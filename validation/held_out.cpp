@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <memory>
+#include <utility>
 
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
@@ -71,66 +71,65 @@ nlohmann::json HeldOutRow::to_json() const {
           {"runs", runs}};
 }
 
-std::function<std::vector<HeldOutRow>(const std::function<void(const HeldOutRow&)>&)> held_out(
-    const HeldOutOptions& o, const analysis::calibration::Result& calibrated, const io::Provenance& made_by) {
-  if (o.count < 1) throw InputError("count", "must be >= 1, got " + std::to_string(o.count));
-  if (o.seeds.empty()) throw InputError("seeds", "needs at least one seed");
-  for (auto s : o.seeds)
+HeldOut::HeldOut(HeldOutOptions o, const analysis::calibration::Result& calibrated, io::Provenance made_by)
+    : o_(std::move(o)), calibrated_(calibrated), made_by_(std::move(made_by)), file_(o_.plans / "table3.toml") {
+  if (o_.count < 1) throw InputError("count", "must be >= 1, got " + std::to_string(o_.count));
+  if (o_.seeds.empty()) throw InputError("seeds", "needs at least one seed");
+  for (auto s : o_.seeds)
     if (s < 0) throw InputError("seeds", "must be >= 0, got " + std::to_string(s));
-  const fs::path file = o.plans / "table3.toml";
-  if (!fs::exists(file)) throw InputError("plans", "no plan " + file.string());
-  auto plan = std::make_shared<const workflow::SweepPlan>(workflow::load_plan(file));
+  if (!fs::exists(file_)) throw InputError("plans", "no plan " + file_.string());
+  plan_ = workflow::load_plan(file_);
   const auto& paper = analysis::paper::table3;
-  for (const auto& l : o.cases)
+  for (const auto& l : o_.cases)
     if (std::none_of(std::begin(paper), std::end(paper), [&](const PaperCase& pc) { return l == pc.label; }))
       throw InputError("cases", "unknown case '" + l + "' (one of a, b, c, d, e, f, g)");
-  for (const auto& pc : paper) (void)case_config(o, plan_case(*plan, file, pc), calibrated, o.seeds.front());
+  for (const auto& pc : paper) (void)case_config(o_, plan_case(plan_, file_, pc), calibrated_, o_.seeds.front());
+}
 
-  return [o, calibrated, made_by, plan, file](const std::function<void(const HeldOutRow&)>& each) {
-    std::vector<HeldOutRow> rows;
-    for (const auto& pc : analysis::paper::table3) {
-      if (!o.cases.empty() && std::find(o.cases.begin(), o.cases.end(), pc.label) == o.cases.end()) continue;
-      const workflow::SweepCase& pcase = plan_case(*plan, file, pc);
-      HeldOutRow row;
-      row.paper = &pc;
-      row.source = source_of(pc);
-      row.runs = nlohmann::json::array();
-      double phi_sum = 0.0, z_sum = 0.0;
-      for (auto seed : o.seeds) {
-        const scene::SceneConfig cfg = case_config(o, pcase, calibrated, seed);
-        row.velocity = cfg.deposition.velocity;
-        row.particle_radius = cfg.particle.radius;
-        row.work_of_adhesion = cfg.material.work_of_adhesion;
-        scene::Deposition dep(cfg);
-        const auto t0 = std::chrono::steady_clock::now();
-        const bool converged = dep.run({}, {});
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const nlohmann::json s = workflow::run_summary(dep, wall, made_by);
-        if (!o.out.empty()) {
-          const fs::path dir = o.out / "verify" / (std::string(pc.label) + "-seed" + std::to_string(seed));
-          fs::create_directories(dir);
-          io::write_text_atomically(dir / "case.toml", scene::to_toml(cfg));
-          scene::write_packing(dir / "packing.h5", dep, made_by);
-          io::write_text_atomically(dir / "summary.json", s.dump(2) + "\n");
-        }
-        const double phi = s.value("volume_fraction", 0.0), z = s.value("coordination_number", 0.0);
-        phi_sum += phi;
-        z_sum += z;
-        row.wall_time_s += wall;
-        row.runs.push_back({{"seed", seed},
-                            {"volume_fraction", phi},
-                            {"coordination_number", z},
-                            {"converged", converged},
-                            {"wall_time_s", wall}});
+std::vector<HeldOutRow> HeldOut::run(const std::function<void(const HeldOutRow&)>& each) const {
+  std::vector<HeldOutRow> rows;
+  for (const auto& pc : analysis::paper::table3) {
+    if (!o_.cases.empty() && std::find(o_.cases.begin(), o_.cases.end(), pc.label) == o_.cases.end()) continue;
+    const workflow::SweepCase& pcase = plan_case(plan_, file_, pc);
+    HeldOutRow row;
+    row.paper = &pc;
+    row.source = source_of(pc);
+    row.runs = nlohmann::json::array();
+    double phi_sum = 0.0, z_sum = 0.0;
+    for (auto seed : o_.seeds) {
+      const scene::SceneConfig cfg = case_config(o_, pcase, calibrated_, seed);
+      row.velocity = cfg.deposition.velocity;
+      row.particle_radius = cfg.particle.radius;
+      row.work_of_adhesion = cfg.material.work_of_adhesion;
+      scene::Deposition dep(cfg);
+      const auto t0 = std::chrono::steady_clock::now();
+      const bool converged = dep.run({}, {});
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const nlohmann::json s = workflow::run_summary(dep, wall, made_by_);
+      if (!o_.out.empty()) {
+        const fs::path dir = o_.out / "verify" / (std::string(pc.label) + "-seed" + std::to_string(seed));
+        fs::create_directories(dir);
+        io::write_text_atomically(dir / "case.toml", scene::to_toml(cfg));
+        scene::write_packing(dir / "packing.h5", dep, made_by_);
+        io::write_text_atomically(dir / "summary.json", s.dump(2) + "\n");
       }
-      const double n = static_cast<double>(o.seeds.size());
-      row.volume_fraction = phi_sum / n;
-      row.coordination = z_sum / n;
-      if (each) each(row);
-      rows.push_back(std::move(row));
+      const double phi = s.value("volume_fraction", 0.0), z = s.value("coordination_number", 0.0);
+      phi_sum += phi;
+      z_sum += z;
+      row.wall_time_s += wall;
+      row.runs.push_back({{"seed", seed},
+                          {"volume_fraction", phi},
+                          {"coordination_number", z},
+                          {"converged", converged},
+                          {"wall_time_s", wall}});
     }
-    return rows;
-  };
+    const double n = static_cast<double>(o_.seeds.size());
+    row.volume_fraction = phi_sum / n;
+    row.coordination = z_sum / n;
+    if (each) each(row);
+    rows.push_back(std::move(row));
+  }
+  return rows;
 }
 
 }  // namespace adem::validation

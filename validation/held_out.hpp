@@ -36,9 +36,20 @@ struct HeldOutRow {
   nlohmann::json to_json() const;
 };
 
-// Loads the plan and checks the options and every case's scene (InputError naming the option) before anything runs;
-// the returned function then deposits the chosen cases in Table 3's order, telling `each` of every row as it is done.
-std::function<std::vector<HeldOutRow>(const std::function<void(const HeldOutRow&)>& each)> held_out(
-    const HeldOutOptions& o, const analysis::calibration::Result& calibrated, const io::Provenance& made_by);
+// The verification of one calibration: constructing it loads the plan and checks the options and every case's
+// scene (InputError naming the option), so that nothing runs or is written on bad input; run() then deposits the
+// chosen cases in Table 3's order, telling `each` of every row as it is done.
+class HeldOut {
+ public:
+  HeldOut(HeldOutOptions o, const analysis::calibration::Result& calibrated, io::Provenance made_by);
+  std::vector<HeldOutRow> run(const std::function<void(const HeldOutRow&)>& each = {}) const;
+
+ private:
+  HeldOutOptions o_;
+  analysis::calibration::Result calibrated_;
+  io::Provenance made_by_;
+  std::filesystem::path file_;  // the plan
+  workflow::SweepPlan plan_;
+};
 
 }  // namespace adem::validation

@@ -19,6 +19,11 @@ namespace {
 
 constexpr const char* format_name = "adem case costs 1";
 
+void keep_longest(Estimate& e) {
+  std::stable_sort(e.longest.begin(), e.longest.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  if (e.longest.size() > 3) e.longest.resize(3);
+}
+
 }  // namespace
 
 std::string duration_text(double s) {
@@ -104,6 +109,12 @@ void write_costs(const CostRecord& record, const fs::path& file) {
   io::write_text_atomically(file, j.dump(1) + "\n");
 }
 
+void record_finished(const SweepPlan& plan, const fs::path& out, const fs::path& file) {
+  CostRecord r = read_costs(file);
+  add_finished(r, plan, out);
+  write_costs(r, file);
+}
+
 Estimate estimate(const std::vector<const SweepCase*>& todo, const CostRecord& record, int jobs) {
   Estimate e;
   e.cases = todo.size();
@@ -118,9 +129,25 @@ Estimate estimate(const std::vector<const SweepCase*>& todo, const CostRecord& r
     e.longest.emplace_back(c, cost->wall_time_s);
   }
   e.wall_s = *std::max_element(free_at.begin(), free_at.end());
-  std::stable_sort(e.longest.begin(), e.longest.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-  if (e.longest.size() > 3) e.longest.resize(3);
+  keep_longest(e);
   return e;
+}
+
+Estimate one_after_another(const std::vector<Estimate>& parts) {
+  Estimate total;
+  for (const auto& e : parts) {
+    total.cases += e.cases;
+    total.recorded += e.recorded;
+    total.summed_s += e.summed_s;
+    total.wall_s += e.wall_s;
+    total.longest.insert(total.longest.end(), e.longest.begin(), e.longest.end());
+  }
+  keep_longest(total);
+  return total;
+}
+
+bool worth_saying(const Estimate& e) {
+  return e.cases > 0 && (e.wall_s > estimate_worth_saying_s || e.recorded < e.cases);
 }
 
 std::string describe(const Estimate& e, int jobs) {

@@ -40,6 +40,8 @@ CostRecord read_costs(const std::filesystem::path& file);
 void add_finished(CostRecord& record, const SweepPlan& plan, const std::filesystem::path& out);
 // Written atomically.
 void write_costs(const CostRecord& record, const std::filesystem::path& file);
+// The three above: the finished cases of the sweep folder `out` added to the record in `file` (created if missing).
+void record_finished(const SweepPlan& plan, const std::filesystem::path& out, const std::filesystem::path& file);
 
 // The expected cost of running `todo` in this order on `jobs` processes: each case starts on the first process to
 // become free (as run_cases starts them), cases without a recorded cost counted as taking no time.
@@ -50,6 +52,10 @@ struct Estimate {
   std::vector<std::pair<const SweepCase*, double>> longest;  // up to three, longest first
 };
 Estimate estimate(const std::vector<const SweepCase*>& todo, const CostRecord& record, int jobs);
+// Runs one after another (the plans of a figure command): the cases and times added, the longest three of all.
+Estimate one_after_another(const std::vector<Estimate>& parts);
+// Whether an estimate is worth a line before the run: above a minute, or some case without a record.
+bool worth_saying(const Estimate& e);
 // One line: "estimate from recorded costs: 42 min on 2 jobs (78 min summed over 15 of 21 cases; the longest 0113
 // (28 min), 0119 (25 min), 0089 (12 min)); 6 cases without a recorded cost, not counted".
 std::string describe(const Estimate& e, int jobs);

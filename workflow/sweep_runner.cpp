@@ -142,7 +142,7 @@ CaseRun run_cases(const SweepPlan& plan, const std::vector<const SweepCase*>& ca
                 jobs == 1 ? "" : "s");
   if (announce && costs != nullptr && !todo.empty()) {
     const Estimate e = estimate(todo, *costs, jobs);
-    if (e.wall_s > estimate_worth_saying_s || e.recorded < e.cases)
+    if (worth_saying(e))
       std::printf("%s  %s\n", prefix.c_str(), describe(e, jobs).c_str());
   }
   std::fflush(stdout);

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <functional>
+#include <optional>
 #include <iostream>
 #include <memory>
 
@@ -87,8 +87,8 @@ void run_calibrate(const CalibrateOptions& o) {
   ho.count = o.count;
   ho.sets = o.sets;
   if (!o.out.empty()) ho.out = o.out;
-  std::function<std::vector<validation::HeldOutRow>(const std::function<void(const validation::HeldOutRow&)>&)> verify;
-  if (o.verify) verify = validation::held_out(ho, r, {ADEM_VERSION, ADEM_GIT_REVISION});
+  std::optional<validation::HeldOut> verify;
+  if (o.verify) verify.emplace(ho, r, io::Provenance{ADEM_VERSION, ADEM_GIT_REVISION});
 
   nlohmann::json j;
   j["version"] = ADEM_VERSION;
@@ -125,7 +125,7 @@ void run_calibrate(const CalibrateOptions& o) {
     std::printf("  %-5s %-27s %8s %6s %6s | %7s %7s %7s | %6s %6s %6s | %7s\n", "case", "source", "Ad", "r_p um",
                 "U0", "phi", "paper", "diff", "Z", "paper", "diff", "wall s");
     nlohmann::json rows = nlohmann::json::array();
-    for (const auto& row : verify([](const validation::HeldOutRow& h) {
+    for (const auto& row : verify->run([](const validation::HeldOutRow& h) {
            const auto& pc = *h.paper;
            std::printf("  %-5s %-27s %8.3g %6.3g %6.3f | %7.4f %7.3f %+7.4f | %6.3f %6.2f %+6.3f | %7.1f\n", pc.label,
                        h.source.c_str(), pc.ad, h.particle_radius * 1e6, h.velocity, h.volume_fraction,

@@ -50,12 +50,8 @@ struct SweepOptions {
 // The costs of the folder's finished cases to OUT/costs.json, and with --record-costs into that file too
 // (docs/sweeps.md, "Estimates").
 void record(const workflow::SweepPlan& plan, const fs::path& out, const std::string& also) {
-  for (const fs::path& file : {out / "costs.json", fs::path(also)}) {
-    if (file.empty()) continue;
-    workflow::CostRecord r = workflow::read_costs(file);
-    workflow::add_finished(r, plan, out);
-    workflow::write_costs(r, file);
-  }
+  workflow::record_finished(plan, out, out / "costs.json");
+  if (!also.empty()) workflow::record_finished(plan, out, also);
 }
 
 void run_sweep(const SweepOptions& o) {

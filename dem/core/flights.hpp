@@ -120,7 +120,8 @@ class Flights {
   // Whether a flight (single, or rigid by its bounding sphere) is within `margin` of the surface
   // of a sphere of radius r at x at time t. The grid does not hold the flights: without this test a particle
   // touching nothing beside a flight took off and was due to land at once, step after step (in the corner bench
-  // scene 42 483 flights of one step in 0.04 s, each with a list build: docs/deposition.md).
+  // scene 42 483 flights of one step in 0.04 s, each with a list build: docs/benchmarks.md, "The random-close
+  // corner").
   bool near_a_flight(const ParticleStore& p, const Vec3& x, double r, double t, double margin) const;
   // The earliest time a body (centre x, velocity v, bounding radius r) could reach another flight, and the
   // periodic-image horizon of that answer; self_single / self_rigid: itself.

@@ -72,6 +72,23 @@ TEST_CASE("the estimate schedules the recorded cases in order on the first free 
   const Estimate none = estimate(todo, CostRecord{}, 2);
   CHECK(none.wall_s == 0.0);
   CHECK_THAT(describe(none, 2), Catch::Equals("5 of 5 cases without a recorded cost (no estimate)"));
+
+  // Worth a line: above a minute, or a case without a record; not a recorded half minute, not nothing to run.
+  CHECK(worth_saying(e));
+  CHECK(worth_saying(none));
+  const std::vector<const SweepCase*> short_one = {&cases[3]};  // 50 s
+  CHECK_FALSE(worth_saying(estimate(short_one, r, 2)));
+  CHECK_FALSE(worth_saying(estimate({}, r, 2)));
+
+  // Two plans one after another: 350 s then 50 s end at 400 s; the longest three of both, the counts added.
+  const Estimate both = one_after_another({e, estimate(short_one, r, 2)});
+  CHECK(both.wall_s == 400.0);
+  CHECK(both.summed_s == 700.0);
+  CHECK(both.cases == 6);
+  CHECK(both.recorded == 5);
+  REQUIRE(both.longest.size() == 3);
+  CHECK(both.longest[0].second == 300.0);
+  CHECK(both.longest[2].second == 100.0);
 }
 
 TEST_CASE("a cost record: the finished cases of a sweep folder, written and read back, and a bad file refused",
@@ -94,6 +111,10 @@ TEST_CASE("a cost record: the finished cases of a sweep folder, written and read
   const fs::path file = out / "costs.json";
   write_costs(r, file);
   const CostRecord back = read_costs(file);
+  // record_finished: the same through the file (created when missing).
+  record_finished(plan, out, out / "new.json");
+  REQUIRE(read_costs(out / "new.json").find(plan.cases[0]) != nullptr);
+  CHECK(read_costs(out / "new.json").cases.size() == 1);
   REQUIRE(back.find(plan.cases[0]) != nullptr);
   CHECK(back.find(plan.cases[0])->wall_time_s == 12.5);
   CHECK(back.find(plan.cases[0])->case_folder == "0000");
