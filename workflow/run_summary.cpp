@@ -7,6 +7,7 @@
 #include "analysis/scene_packing.hpp"
 #include "analysis/profile.hpp"
 #include "analysis/structure.hpp"
+#include "dem/common/check.hpp"
 #include "dem/scene/energy.hpp"
 
 namespace adem::workflow {
@@ -121,7 +122,9 @@ nlohmann::json run_summary(const scene::Deposition& dep, double wall_time_s, con
                  {"counts", std::vector<std::int64_t>(std::begin(ws.displacement), std::end(ws.displacement))}}},
                {"rigid_flights", st.rigid_flights},
                {"steps_jumped", st.time_jumps},
-               {"threaded_passes", dep.threaded_passes()}};
+               {"threaded_passes", dep.threaded_passes()},
+               // simulated time integrated per step in units of time_step_s (> 1: the adaptive step)
+               {"mean_step_ratio", dep.mean_step_ratio()}};
   s["config"] = scene::to_json(cfg);
   return s;
 }
@@ -139,8 +142,13 @@ void print_run_summary(const nlohmann::json& s, const std::filesystem::path& dir
                 val("volume_fraction_bulk"), val("volume_fraction_bulk_error"), val("top_zone_over_d"));
   }
   const auto& w = s["work"];
-  std::printf("  %lld steps of %.3g s, %.3g s simulated, wall %.2f s\n", s["steps"].get<long long>(),
-              s["time_step_s"].get<double>(), s["simulated_time_s"].get<double>(), s["wall_time_s"].get<double>());
+  const double ratio = w.contains("mean_step_ratio") ? w["mean_step_ratio"].get<double>() : 1.0;
+  std::string adaptive;
+  if (s["config"]["run"].value("max_step_ratio", 1.0) > 1.0)
+    adaptive.append(" (adaptive: ").append(check::format_value(ratio)).append(" x on average)");
+  std::printf("  %lld steps of %.3g s%s, %.3g s simulated, wall %.2f s\n", s["steps"].get<long long>(),
+              s["time_step_s"].get<double>(), adaptive.c_str(), s["simulated_time_s"].get<double>(),
+              s["wall_time_s"].get<double>());
   std::printf("  particle-steps integrated %.3g, skipped: flight %.3g, sleeping %.3g (x%.0f fewer)\n",
               w["particle_steps_integrated"].get<double>(), w["particle_steps_skipped_flight"].get<double>(),
               w["particle_steps_skipped_sleeping"].get<double>(), w["skip_factor"].get<double>());

@@ -32,15 +32,17 @@ double stable_step(double T, double zeta) {
 
 double TimeScales::shortest() const { return std::min({collision, normal, jkr, sliding, rolling, twisting}); }
 
-TimeScales time_scales(const PairConstants& pc, NormalModel model, double impact_speed) {
+TimeScales time_scales(const PairConstants& pc, NormalModel model, double impact_speed, double min_contact_radius) {
   TimeScales ts;
   const bool adhesive = model == NormalModel::jkr && pc.F_C > 0.0;
   const double v = impact_speed;
   // Hertz estimate of the deepest overlap of the impact; adhesion only deepens it a little at these speeds,
   // and the JKR equilibrium overlap bounds it from below.
-  double delta_max = std::pow(15.0 * pc.m_eff * v * v / (16.0 * pc.E * std::sqrt(pc.R)), 0.4);
+  const double delta_impact = std::pow(15.0 * pc.m_eff * v * v / (16.0 * pc.E * std::sqrt(pc.R)), 0.4);
   const double c_H = 0.8 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9);
-  ts.collision = c_H * delta_max / v;
+  ts.collision = v > 0.0 ? c_H * delta_impact / v : inf;  // (t_H ∝ v^(-1/5): no impact, no collision time)
+  // The deepest state the periods must cover: the impact's, or the Hertz overlap δ = a²/R of the given radius.
+  const double delta_max = std::max(delta_impact, min_contact_radius * min_contact_radius / pc.R);
   double a_max = std::sqrt(pc.R * delta_max);
   double K_jkr = 0.0;
   if (adhesive) {

@@ -29,7 +29,10 @@ struct TimeScales {
   double shortest() const;
 };
 
-// impact_speed: the largest relative normal speed expected [m/s] (> 0).
-TimeScales time_scales(const PairConstants& pc, NormalModel model, double impact_speed);
+// impact_speed: the largest relative normal speed expected [m/s] (>= 0; 0: no impact, the collision time is
+// then infinite and the periods are those of the resting contact). min_contact_radius: a contact radius the
+// periods must also cover [m] (a contact already pressed wider than the impact would press it: a loaded bed).
+TimeScales time_scales(const PairConstants& pc, NormalModel model, double impact_speed,
+                       double min_contact_radius = 0.0);
 
 }  // namespace adem::contact

@@ -39,6 +39,7 @@ void ForcePass::reset(std::size_t particles) {
   table_.pairs.clear();
   count_.assign(particles, 0);
   kick_ahead_.assign(particles, Vec3::Zero());
+  speed_.assign(particles, 0.0);
   x_at_build_.assign(particles, Vec3::Zero());
 }
 
@@ -94,6 +95,14 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
   if (General && probe) probe->entries.clear();
   const double half_dt = 0.5 * dt;
   const bool energy_on = ledger.on();
+  const double horizon = s.horizon;
+  StepDemand& demand = ev.demand;
+  demand = StepDemand{};
+  if (horizon > 0.0)
+    for (std::uint32_t i : active) {
+      speed_[i] = p.v[i].norm();
+      demand.max_speed = std::max(demand.max_speed, speed_[i]);
+    }
   for (std::uint32_t i : active) {
     kick_ahead_[i] = p.f[i] * (half_dt * p.inv_mass[i]);  // the last forces (a sleeping j does not move: zero below)
     if (General && loads) {
@@ -119,6 +128,14 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
           const double touch = p.radius[i] + p.radius[j];
           if (!e.rec && dist2 >= touch * touch) {  // apart and no neck: nothing to evaluate
             o.kind = PairOutcome::apart;
+            o.threat = 0.0;
+            if (horizon > 0.0) {
+              // About to touch: approaching ((v_j - v_i)·d < 0) with a gap |d| - touch that the speeds' sum
+              // closes within the horizon (a sleeping j does not move).
+              const double closing = speed_[i] + (p.state[j] == State::active ? speed_[j] : 0.0);
+              const double reach = touch + closing * horizon;
+              if (dist2 < reach * reach && (p.v[j] - p.v[i]).dot(d) < 0.0) o.threat = closing;
+            }
             return;
           }
           const double dist = std::sqrt(dist2);
@@ -136,7 +153,10 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
         auto apply = [&](PairEntry& e, const PairOutcome& o) __attribute__((always_inline)) {
           const std::uint32_t i = e.i, j = e.j;
           ++checks;
-          if (o.kind == PairOutcome::apart) return;
+          if (o.kind == PairOutcome::apart) {
+            demand.pair_speed = std::max(demand.pair_speed, o.threat);
+            return;
+          }
           const contact::Kinematics& k = o.k;
           const bool j_active = o.j_active;
           if (o.kind == PairOutcome::blown)
@@ -165,6 +185,10 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
                 ev.wake.push_back({j, WakeCause::broken});
             }
             return;
+          }
+          if (horizon > 0.0) {
+            demand.pair_speed = std::max(demand.pair_speed, std::abs(k.delta_rate));
+            demand.pair_radius = std::max(demand.pair_radius, cf.contact_radius);
           }
           if (!e.rec) e.rec = &table_.pairs[pair_key(i, j)];
           if (energy_on)
@@ -237,7 +261,12 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
         for (std::uint32_t i : active) {
           ContactRecord& rec = table_.floor[i];
           const double r = p.radius[i];
-          if (!rec.history.in_contact && p.x[i].z() >= r) continue;
+          if (!rec.history.in_contact && p.x[i].z() >= r) {
+            // About to touch the floor: falling with a gap z - r its speed closes within the horizon.
+            if (horizon > 0.0 && p.v[i].z() < 0.0 && p.x[i].z() - r < speed_[i] * horizon)
+              demand.floor_speed = std::max(demand.floor_speed, speed_[i]);
+            continue;
+          }
           contact::Kinematics k = contact::sphere_plane(p.x[i].z(), up, p.v[i], p.w[i], r);
           contact::add_predicted_rate(k, kick_ahead_[i], Vec3::Zero());
           if (k.delta > max_overlap)
@@ -253,6 +282,10 @@ void ForcePass::pass(ParticleStore& p, const std::vector<std::uint32_t>& active,
           if (!cf.in_contact) {
             if (was && energy_on) ledger.book_break(law.break_loss(pw_, k, before, dt));
             continue;
+          }
+          if (horizon > 0.0) {
+            demand.floor_speed = std::max(demand.floor_speed, std::abs(k.delta_rate));
+            demand.floor_radius = std::max(demand.floor_radius, cf.contact_radius);
           }
           ++count_[i];
           p.f[i] += cf.force_i;

@@ -30,6 +30,7 @@
 #include "dem/core/contact_table.hpp"
 #include "dem/core/energy.hpp"
 #include "dem/core/particles.hpp"
+#include "dem/core/step_size.hpp"
 
 namespace adem::core {
 
@@ -48,6 +49,8 @@ struct ForceEvents {
   std::vector<std::pair<std::uint32_t, WakeCause>> wake;
   std::int64_t pair_checks = 0;  // list entries visited
   std::int64_t evaluations = 0;  // contact-law evaluations (pairs and floor)
+  // What the contacts ask of the next step (step_size.hpp); filled only when PassStep::horizon > 0.
+  StepDemand demand;
 };
 
 // Every contact evaluated by a pass, with its kinematics and forces (a test bed's view of the pass; off in the
@@ -85,6 +88,9 @@ struct PassStep {
   double wake_force = std::numeric_limits<double>::infinity();  // [N] (ForceEvents::wake)
   double time = 0.0;              // [s] and
   std::int64_t step = 0;          // the step count, named in a blow-up's message
+  // [s] > 0: also measure ForceEvents::demand, counting as about to touch an approaching pair (or a particle
+  // falling to the floor) whose gap the particles' speeds close within this time (StepSize::horizon).
+  double horizon = 0.0;
 };
 
 class ForcePass {
@@ -171,6 +177,7 @@ class ForcePass {
   struct PairOutcome {
     enum Kind : std::uint8_t { apart, evaluated, blown } kind = apart;
     bool j_active = false;
+    double threat = 0.0;  // apart: the closing-speed bound of a pair about to touch (PassStep::horizon) [m/s]
     contact::Kinematics k;
     contact::ContactHistory h;  // after the evaluation, as seen from i
     contact::ContactForces cf;
@@ -190,6 +197,7 @@ class ForcePass {
   std::vector<std::uint32_t> count_;  // contacts of each active particle in the last evaluation
   std::vector<Vec3> kick_ahead_;      // F·dt/(2m) of the last forces: the dashpots' end-of-step velocity
   std::vector<Vec3> x_at_build_;      // each active particle's position when the list was built
+  std::vector<double> speed_;         // |v| of each active particle this pass (when PassStep::horizon > 0)
   ForceEvents events_;                // the last evaluation's (its buffers reused: no allocation per step)
   int threads_ = 1;
   std::int64_t threaded_passes_ = 0;

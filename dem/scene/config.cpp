@@ -54,6 +54,8 @@ std::vector<Key> keys(SceneConfig& c) {
       {"run.seed", &r.seed, "random seed (release positions)"},
       {"run.time_step_fraction", &r.time_step_fraction, "dt = fraction x shortest contact period"},
       {"run.time_step", &r.time_step, "fixed time step [s]; 0 = derived from the fraction"},
+      {"run.max_step_ratio", &r.max_step_ratio,
+       "adaptive time step: up to this x dt while no contact needs the impact's dt, in [1, 64]; 1 = fixed (docs/deposition.md)"},
       {"run.analytic_flight", &r.analytic_flight, "jump free flight analytically (false = integrate it)"},
       {"run.rigid_flight", &r.rigid_flight,
        "with analytic_flight: a free bound cluster that moves rigidly flies as one rigid body (false = integrate it)"},
@@ -239,6 +241,12 @@ void resolve(SceneConfig& cfg) {
   if (r.seed < 0) throw InputError("run.seed", "must be >= 0, got " + std::to_string(r.seed));
   check::in_range("run.time_step_fraction", r.time_step_fraction, 0.0, 1.0, true, false);
   check::non_negative("run.time_step", r.time_step, "s");
+  check::finite("run.max_step_ratio", r.max_step_ratio);
+  if (!(r.max_step_ratio >= 1.0 && r.max_step_ratio <= 64.0))
+    throw InputError("run.max_step_ratio", "must be in [1, 64] (1 = a fixed step), got " + check::format_value(r.max_step_ratio));
+  if (r.max_step_ratio > 1.0 && d.lid_height > 0.0)
+    throw InputError("run.max_step_ratio", "must be 1 with a lid (deposition.lid_height > 0): the lid's contact does not "
+                                           "enter the adaptive step");
   check::non_negative("run.max_time", r.max_time, "s");
   check::non_negative("run.sleep_velocity", r.sleep_velocity, "m/s");
   check::non_negative("run.sleep_time", r.sleep_time, "s");
@@ -312,6 +320,8 @@ std::string scene_identity(const SceneConfig& cfg) {
   j["run"].erase("checkpoint_interval");
   j["run"].erase("jkr_solver");  // the arithmetic of a(δ), not the scene
   j["run"].erase("threads");     // the same bits on any number
+  // A fixed step (the default) is the scene every record before the adaptive step described: its identity stays.
+  if (cfg.run.max_step_ratio == 1.0) j["run"].erase("max_step_ratio");
   return j.dump();
 }
 

@@ -30,6 +30,7 @@ struct DepositionParams {
 struct RunParams {
   std::int64_t seed = 1;
   double time_step_fraction = 0.04;   // dt = fraction · shortest contact period (docs/physics.md)
+  double max_step_ratio = 1.0;       // the adaptive step may grow to this x dt where no impact needs dt (1 = fixed)
   double time_step = 0.0;             // fixed dt [s] (0 = from the fraction); refused above the stability limit
   bool analytic_flight = true;        // skip the steps of free flight
   bool rigid_flight = true;           // with analytic_flight: free bound clusters fly as rigid bodies

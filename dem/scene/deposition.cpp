@@ -43,6 +43,7 @@ struct Deposition::Setup {
   double dt = 0.0, range = 0.0, skin = 0.0;
   core::SleepRule sleep;
   core::FlightSettings flights;
+  core::StepSize step;
 
   explicit Setup(const SceneConfig& cfg) {
     // The pair constants of the material actually run: E/k with the compensations (docs/parameters.md).
@@ -63,6 +64,7 @@ struct Deposition::Setup {
                            check::format_value(ts.stability_limit) + " s of this scene (fraction <= " +
                            check::format_value(ts.stability_limit / ts.shortest()) + ")");
     const double r = cfg.particle.radius;
+    step = core::StepSize(pp, pw, model, dt / ts.shortest(), dt, cfg.run.max_step_ratio, cfg.run.skin * r);
     range = std::visit([&](const auto& l) { return l.range(pp); }, law);
     range = std::max(range, std::visit([&](const auto& l) { return l.range(pw); }, law));
     skin = cfg.run.skin * r;
@@ -93,6 +95,7 @@ Deposition::Deposition(const SceneConfig& cfg, const Setup& s)
     : cfg_(cfg),
       ts_(s.ts),
       box_{cfg.deposition.box_length, true},
+      step_size_(s.step),
       dt_(s.dt),
       g_vec_(0.0, 0.0, -cfg.deposition.gravity),
       pass_(s.law, s.pp, s.pw, s.skin, cfg.run.max_overlap * cfg.particle.radius,
@@ -257,6 +260,7 @@ bool Deposition::run(const std::function<void(const Progress&)>& progress,
       last_checkpoint = clock::now();
     }
     rebuild_all();
+    dt_ = step_size_.base();  // (canonical at a boundary, as the rest: a resumed run takes the same steps)
     return release_next();
   };
 
@@ -296,9 +300,10 @@ bool Deposition::run(const std::function<void(const Progress&)>& progress,
         throw NumericalError(
             "internal: nothing active, in flight or due for release at t = " + check::format_value(time_) + " s");
       auto jump_to = [&](double t) {
-        stats_.time_jumps += static_cast<std::int64_t>((t - time_) / dt_);
+        const double dt0 = step_size_.base();
+        stats_.time_jumps += static_cast<std::int64_t>((t - time_) / dt0);
         stats_.time_jumped += t - time_;
-        stats_.sleeping_steps_skipped += static_cast<double>(landed()) * (t - time_) / dt_;
+        stats_.sleeping_steps_skipped += static_cast<double>(landed()) * (t - time_) / dt0;
         time_ = t;
       };
       const double t_stop = std::min(cfg_.run.max_time, stop_time_);
@@ -309,6 +314,7 @@ bool Deposition::run(const std::function<void(const Progress&)>& progress,
       }
       if (t_next > time_) jump_to(t_next);
       flights_.land_due(pop_, pass_, ledger_, stats_, time_);
+      dt_ = step_size_.base();  // (what lands comes in at its flight's speed)
       if (pop_.active.empty()) continue;
     }
     step();
@@ -335,8 +341,9 @@ void Deposition::step() {
   }
   if (!pop_.lists_stale && pass_.stale(p, pop_.active, box_)) pop_.lists_stale = true;
   if (pop_.lists_stale) build_lists();
-  core::ForceEvents& ev =
-      pass_.evaluate(p, pop_.active, box_, {dt_, g_vec_, sleep_.rule().wake_force, time_, stats_.steps}, ledger_);
+  core::ForceEvents& ev = pass_.evaluate(
+      p, pop_.active, box_,
+      {dt_, g_vec_, sleep_.rule().wake_force, time_, stats_.steps, step_size_.horizon()}, ledger_);
   for (std::uint32_t i : ev.disturbed) p.quiet_time[i] = 0.0;
   stats_.pair_checks += ev.pair_checks;
   stats_.contact_evaluations += ev.evaluations;
@@ -346,7 +353,18 @@ void Deposition::step() {
   stats_.particle_steps += static_cast<std::int64_t>(pop_.active.size());
   const auto landed = next_release_ - static_cast<std::int64_t>(flights_.singles()) - flights_.rigid_members();
   stats_.sleeping_steps_skipped += static_cast<double>(landed - static_cast<std::int64_t>(pop_.active.size()));
+  const core::StepDemand demand = ev.demand;
+  const std::int64_t flying = static_cast<std::int64_t>(flights_.singles()) + flights_.rigid_members();
   settle(ev.wake);
+  // The next step: what this pass's contacts ask for, or dt0 when a flight ended (it lands at its flight's speed,
+  // from three skins: core/step_size.hpp).
+  const bool landing = static_cast<std::int64_t>(flights_.singles()) + flights_.rigid_members() < flying;
+  dt_ = landing ? step_size_.base() : step_size_.next(demand);
+}
+
+double Deposition::mean_step_ratio() const {
+  const double integrated = time_ - stats_.time_jumped;
+  return stats_.steps > 0 ? integrated / (static_cast<double>(stats_.steps) * step_size_.base()) : 1.0;
 }
 
 void Deposition::settle(std::vector<std::pair<std::uint32_t, core::WakeCause>>& wake) {

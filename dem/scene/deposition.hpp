@@ -68,7 +68,10 @@ class Deposition {
   const RunStats& stats() const { return stats_; }
   const WakeStats& wake_stats() const { return sleep_.stats(); }
   double time() const { return time_; }
-  double time_step() const { return dt_; }
+  // The fixed step dt0 (the adaptive step, run.max_step_ratio > 1, grows from it: core/step_size.hpp).
+  double time_step() const { return step_size_.base(); }
+  // Simulated time integrated per step, in units of dt0 (1 for a fixed step).
+  double mean_step_ratio() const;
   std::int64_t released() const { return next_release_; }
   bool converged() const { return converged_; }
   const contact::TimeScales& time_scales() const { return ts_; }
@@ -111,7 +114,8 @@ class Deposition {
   SceneConfig cfg_;
   contact::TimeScales ts_;
   core::PeriodicBox box_;
-  double dt_ = 0.0;
+  core::StepSize step_size_;
+  double dt_ = 0.0;  // this step's (dt0, or the adaptive step)
   Vec3 g_vec_ = Vec3::Zero();  // deposition.gravity [m/s²] along -z
   double max_overlap_ = 0.0;
 

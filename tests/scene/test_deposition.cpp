@@ -75,6 +75,8 @@ TEST_CASE("a run resumed from a checkpoint ends bit-identical to an uninterrupte
   std::filesystem::create_directories(dir);
   const auto ckpt = dir / "checkpoint.bin";
   SceneConfig cfg = small_scene(25, 5);
+  cfg.run.max_step_ratio = GENERATE(1.0, 4.0);  // the adaptive step restarts from dt0 at every release boundary
+  CAPTURE(cfg.run.max_step_ratio);
   Deposition full(cfg);
   full.run();
   // Interrupted run: stop it at the checkpoint taken at the 12th release by throwing from the callback.
@@ -468,4 +470,61 @@ TEST_CASE("a particle touching nothing beside a flight does not take off (no tak
   CHECK(none == 0);
   CHECK(rigid_count > 0);  // the rigid flights are in the run, so the test can see the thrash
   CHECK(static_cast<double>(with_rigid) < 3.0 * static_cast<double>(without_rigid));
+}
+
+// The adaptive step (run.max_step_ratio, core/step_size.hpp): a sphere of r_p = 50 µm at 1 m/s falls on the floor
+// and rebounds (ω = 0.1 mJ/m²: e ≈ 0.5), integrated all the way (flights off), so only the pass's threat test
+// (a particle falling to the floor within the horizon) brings the step back to dt0 before the contact is made.
+// The rebound is then the fixed step's, to the phase of the step grid at the contact (measured: 3e-4 relative);
+// without the threat test the impact starts at the long step and the rebound is off by 3.7 % (shown once).
+TEST_CASE("the adaptive step integrates an impact at the fixed step and the flight before it at a longer one",
+          "[deposition][adaptive]") {
+  auto scene = [](double ratio) {
+    SceneConfig c = stream_50um(1, 10.0, 40.0);
+    c.material.work_of_adhesion = 1e-4;
+    c.run.analytic_flight = false;
+    c.run.max_step_ratio = ratio;
+    resolve(c);
+    return c;
+  };
+  auto rebound = [](Deposition& d) {  // the first upward speed after the impact, and the steps to it
+    const double r = 5e-5;
+    for (double t = 2e-5;; t += 2e-5) {
+      d.stop_at(t);
+      d.run();
+      const auto& p = d.particles();
+      if (p.v[0].z() > 0.0 && p.x[0].z() > 1.5 * r) return std::pair(p.v[0].z(), d.stats().steps);
+      REQUIRE(t < 0.05);
+    }
+  };
+  Deposition fixed(scene(1.0)), adaptive(scene(8.0));
+  const auto [v_fixed, steps_fixed] = rebound(fixed);
+  const auto [v_adaptive, steps_adaptive] = rebound(adaptive);
+  CHECK(v_fixed > 0.3);  // e ≈ 0.5 of the ~1 m/s impact
+  CHECK(std::abs(v_adaptive / v_fixed - 1.0) < 1e-3);
+  CHECK(steps_adaptive < steps_fixed / 3);  // the 2 mm fall at up to 8 dt0
+  CHECK(adaptive.mean_step_ratio() > 3.0);
+  CHECK(fixed.mean_step_ratio() == Approx(1.0).epsilon(1e-9));
+  CHECK(adaptive.time_step() == fixed.time_step());  // dt0 itself does not change
+}
+
+TEST_CASE("run.max_step_ratio outside 1..64, or with a lid, is refused", "[deposition][adaptive]") {
+  auto key_of = [](double ratio, double lid) {
+    SceneConfig c = stream_50um(1, 10.0, 4.0);
+    c.run.max_step_ratio = ratio;
+    c.deposition.lid_height = lid;
+    try {
+      resolve(c);
+    } catch (const InputError& e) {
+      return e.key();
+    }
+    return std::string("no error");
+  };
+  CHECK(key_of(1.0, 0.0) == "no error");
+  CHECK(key_of(64.0, 0.0) == "no error");
+  CHECK(key_of(0.5, 0.0) == "run.max_step_ratio");
+  CHECK(key_of(65.0, 0.0) == "run.max_step_ratio");
+  CHECK(key_of(std::nan(""), 0.0) == "run.max_step_ratio");
+  CHECK(key_of(4.0, 20.0 * 5e-5) == "run.max_step_ratio");
+  CHECK(key_of(1.0, 20.0 * 5e-5) == "no error");
 }
