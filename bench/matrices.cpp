@@ -186,7 +186,7 @@ Matrix dense_matrix(bool quick) {
 // the sleep rule, the analytic and the rigid flights are measured where they act least alike to the sticking
 // scene. The reference is the sticking scene's full run (sleep and flights off, half the default step); at
 // N = 50 it costs about 2.2 times a default run (12.8 s against 5.8 s, one seed). The rows: shared_rows, with the
-// rigid flights off as a row of its own.
+// rigid flights off and the adaptive time step as rows of their own.
 Matrix corner_matrix(bool quick) {
   Matrix m;
   const scene::SceneConfig defaults;
@@ -201,6 +201,9 @@ Matrix corner_matrix(bool quick) {
   m.settings = shared_rows(quick);
   m.settings.push_back({"no-rigid-flight", "single analytic flights only (no rigid flights of bound clusters)",
                         {"run.rigid_flight=false"}, false});
+  if (!quick)
+    m.settings.push_back({"adaptive-step", "the adaptive time step, up to 8 dt0 (run.max_step_ratio)",
+                          {"run.max_step_ratio=8"}, false});
   return m;
 }
 

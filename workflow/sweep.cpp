@@ -169,8 +169,8 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
   }
   for (const auto& [name, node] : t) {
     const std::string k(name.str());
-    if (k != "plan" && k != "base" && k != "case" && k != "grid" && k != "quick")
-      throw InputError(k, "unknown plan table (allowed: plan, base, case, grid, quick)");
+    if (k != "plan" && k != "base" && k != "case" && k != "grid" && k != "quick" && k != "regime")
+      throw InputError(k, "unknown plan table (allowed: plan, base, case, grid, quick, regime)");
   }
   SweepPlan plan;
   std::vector<std::int64_t> seeds{1};
@@ -185,6 +185,7 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
       if (!v || !(*v > 0.0) || !std::isfinite(*v))
         throw InputError("plan.stream_below_ad", "must be a number > 0 (the Ad below which a case is released as a stream)");
       plan.stream_below_ad = *v;
+      plan.regimes.push_back({"plan.stream_below_ad", *v, {{"deposition.mode", "\"stream\""}}});
     }
     plan.name = (*p)["name"].value_or(std::string(file.stem().string()));
     plan.description = (*p)["description"].value_or(std::string());
@@ -237,6 +238,26 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
   if (quick && q) quick_box = box_in_radii(*q, "quick");
   if (quick && q)
     if (const auto* b = (*q)["base"].as_table()) flatten(*b, "", "quick.base", base, {});
+
+  // [[regime]] below_ad = X and keys: applied to every case whose Ad is below X, unless the case sets the key itself.
+  if (const auto* arr = t["regime"].as_array()) {
+    int n = 0;
+    for (const auto& node : *arr) {
+      const auto* r = node.as_table();
+      const std::string where = "regime[" + std::to_string(n++) + "]";
+      if (!r) throw InputError(where, "must be a table ([[regime]])");
+      const double below = number_at(*r, "below_ad", where);
+      if (!(below > 0.0) || !std::isfinite(below))
+        throw InputError(where + ".below_ad", "must be a number > 0 (the Ad below which the regime's keys apply)");
+      SweepRegime regime{where, below, {}};
+      flatten(*r, "", where, regime.overrides, {"below_ad"});
+      if (regime.overrides.empty())
+        throw InputError(where, std::string("names no scene key to set below Ad = ").append(shortest(below)));
+      plan.regimes.push_back(std::move(regime));
+    }
+  } else if (t.contains("regime")) {
+    throw InputError("regime", "must be an array of tables ([[regime]])");
+  }
 
   struct CaseSpec {
     std::string label;
@@ -320,13 +341,24 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
           c.config.deposition.velocity = scene::velocity_for_adhesion(*spec.ad, w, rho, r);
           c.overrides.emplace_back("deposition.velocity", shortest(c.config.deposition.velocity));
         }
-        // The protocol by regime (docs/reproduction.md, "The protocol"): below the plan's Ad a case is released as a
-        // stream, unless it names its release mode itself.
-        const bool names_mode = std::any_of(c.overrides.begin(), c.overrides.end(),
-                                            [](const auto& kv) { return kv.first == "deposition.mode"; });
-        if (plan.stream_below_ad && !names_mode && scene::adhesion_parameter(c.config) < *plan.stream_below_ad) {
-          c.config.deposition.mode = "stream";
-          c.overrides.emplace_back("deposition.mode", "\"stream\"");
+        // The protocol by regime (docs/reproduction.md, "The protocol"; docs/sweeps.md, "Regimes"): below a
+        // regime's Ad its keys apply, except those the case names itself (base, case or grid). The Ad is the case's
+        // own, before any regime key (none of them may change it).
+        const double ad = scene::adhesion_parameter(c.config);
+        const std::size_t named = c.overrides.size();
+        for (const SweepRegime& regime : plan.regimes) {
+          if (!(ad < regime.below_ad)) continue;
+          for (const auto& [k, v] : regime.overrides) {
+            const bool names_key = std::any_of(c.overrides.begin(), c.overrides.begin() + static_cast<std::ptrdiff_t>(named),
+                                               [&](const auto& kv) { return kv.first == k; });
+            if (names_key) continue;
+            scene::apply_override(c.config, k + "=" + v);
+            c.overrides.emplace_back(k, v);
+            if (scene::adhesion_parameter(c.config) != ad)
+              throw InputError(std::string(regime.where).append(".").append(k),
+                               std::string("changes the Ad of case ").append(std::to_string(c.index))
+                                   .append(" (a regime may set only keys that leave Ad as it is)"));
+          }
         }
         scene::resolve(c.config);
         plan.cases.push_back(std::move(c));

@@ -4,7 +4,10 @@
 //
 //   [plan]  name, description, seeds = [1, 2, 3]        every case runs once per seed (run.seed)
 //           stream_below_ad = 1                         cases with Ad below it release as a stream (unless they set
-//                                                       deposition.mode themselves)
+//                                                       deposition.mode themselves): [[regime]] below_ad = 1,
+//                                                       "deposition.mode" = "stream"
+//   [[regime]] below_ad = X, scene keys                 set in every case with Ad below X that does not set them
+//                                                       itself (several regimes: in order)
 //   [base]  scene keys for every case                   dotted names as in `adem deposit --set`
 //   [[case]] label = "a", key overrides, and optionally adhesion_parameter = Ad: the release speed then follows
 //            from Ad = ω / (2 ρ_p U0² R), R = r_p / 2 (docs/physics.md):  U0 = sqrt(ω / (2 ρ_p R Ad))
@@ -34,6 +37,13 @@ namespace adem::workflow {
 // [plan] stream_below_ad; the validation cases that compare with the paper use it directly.
 inline constexpr double paper_stream_below_ad = 0.3;
 
+// A regime of the plan: keys for the cases below an Ad ([[regime]]; [plan] stream_below_ad is one).
+struct SweepRegime {
+  std::string where;  // "plan.stream_below_ad" or "regime[k]" (error messages)
+  double below_ad = 0.0;
+  std::vector<std::pair<std::string, std::string>> overrides;  // key, TOML value
+};
+
 struct SweepCase {
   int index = 0;
   std::string label;
@@ -47,6 +57,7 @@ struct SweepPlan {
   std::string name;
   std::string description;
   std::optional<double> stream_below_ad;  // [plan] stream_below_ad: cases below this Ad release as a stream
+  std::vector<SweepRegime> regimes;       // [plan] stream_below_ad first, then the [[regime]] tables, in order
   std::vector<std::string> varied_keys;  // keys whose value differs between cases (the table's columns)
   std::vector<SweepCase> cases;
 };

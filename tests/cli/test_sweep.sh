@@ -141,6 +141,21 @@ grep -q "low .*deposition.mode=stream" "$work/mode.list" && grep -q "high .*depo
 printf '[plan]\nstream_below_ad = -1\n' > "$work/mode2.toml"
 if "$adem" sweep --plan "$work/mode2.toml" --list > /dev/null 2> "$work/mode2.err"; then ko "stream_below_ad = -1 accepted"
 else [ "$(wc -l < "$work/mode2.err")" = 1 ] && grep -q "plan.stream_below_ad" "$work/mode2.err" && ok || ko "stream_below_ad error: $(cat "$work/mode2.err")"; fi
+# [[regime]]: its keys in every case below its Ad that does not set them; it may not move Ad; bad input is one line.
+printf '[plan]\nname = "regime"\nstream_below_ad = 0.3\n[base]\n"deposition.count" = 20\n[[regime]]\nbelow_ad = 0.2\n"run.max_step_ratio" = 8\n[[case]]\nlabel = "low"\nadhesion_parameter = 0.1\n[[case]]\nlabel = "mid"\nadhesion_parameter = 0.25\n[[case]]\nlabel = "own"\nadhesion_parameter = 0.1\n"run.max_step_ratio" = 2\n[[case]]\nlabel = "high"\nadhesion_parameter = 48\n' > "$work/regime.toml"
+"$adem" sweep --plan "$work/regime.toml" --list > "$work/regime.list" 2>&1
+grep -q "low .*deposition.mode=stream run.max_step_ratio=8$" "$work/regime.list" \
+  && grep -q "mid .*deposition.mode=stream run.max_step_ratio=1$" "$work/regime.list" \
+  && grep -q "own .*deposition.mode=stream run.max_step_ratio=2$" "$work/regime.list" \
+  && grep -q "high .*deposition.mode=sequential run.max_step_ratio=1$" "$work/regime.list" \
+  && ok || ko "[[regime]]: $(cat "$work/regime.list")"
+for bad in 'below_ad = 0\n"run.max_step_ratio" = 8' 'below_ad = 1' '"run.max_step_ratio" = 8' \
+           'below_ad = 1\n"material.work_of_adhesion" = 0.01' 'below_ad = 1\n"run.max_step_ratio" = 0.5'; do
+  printf "[[case]]\nadhesion_parameter = 0.1\n[[regime]]\n$bad\n" > "$work/regime2.toml"
+  if "$adem" sweep --plan "$work/regime2.toml" --list > /dev/null 2> "$work/regime2.err"; then ko "regime accepted: $bad"
+  else [ "$(wc -l < "$work/regime2.err")" = 1 ] && grep -q "regime\|run.max_step_ratio" "$work/regime2.err" && ok \
+    || ko "regime error ($bad): $(cat "$work/regime2.err")"; fi
+done
 
 # 7. costs (docs/sweeps.md, "Estimates"): a sweep records its finished cases in OUT/costs.json; a record beside the
 #    plan gives the estimate before the run (here 4 cases recorded at 100 s on 2 jobs: 200 s, "3 min"); a bad record is one
