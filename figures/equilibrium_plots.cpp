@@ -117,6 +117,15 @@ std::string plot_script(const eq::Diagram& d, const fs::path& csv, bool schemati
 
 }  // namespace
 
+std::string rolling_yield_label(const contact::Material& m) {
+  std::ostringstream os;
+  if (m.critical_rolling_length > 0.0)
+    os << "ξ_{crit} = " << m.critical_rolling_length * 1e9 << " nm, one length for every size";
+  else
+    os << "θ_{crit} = " << m.critical_rolling_angle << " (ξ_{crit} = θ_{crit} R)";
+  return os.str();
+}
+
 bool equilibrium_figure(const fs::path& dir, const std::string& stem, const eq::Diagram& d, const fs::path& csv, bool schematic,
             const std::string& title) {
   const fs::path png = dir / (stem + ".png"), svg = dir / (stem + ".svg");

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "dem/contact/material.hpp"
 #include "equilibrium/diagram.hpp"
 
 namespace adem::figures {
@@ -13,6 +14,11 @@ namespace adem::figures {
 // dir/stem.png and (the same script's second output, `svgfile`) dir/stem.svg, both written atomically, and the
 // script dir/stem.gp, which names the CSV beside it (`gnuplot stem.gp` in dir makes both again). schematic: the
 // paper's front/rear-force view of the rolling limit. False when gnuplot is missing or failed (the script stays).
+// The rolling-yield reading of a material, in gnuplot's enhanced text: "θ_{crit} = 0.01 (ξ_{crit} = θ_{crit} R)", or
+// "ξ_{crit} = 50 nm, one length for every size" when material.critical_rolling_length is set (docs/reproduction.md,
+// "Readings of the rolling yield"; only the fixed length draws the paper's Fig. 10 per-size rolling lines).
+std::string rolling_yield_label(const contact::Material& m);
+
 bool equilibrium_figure(const std::filesystem::path& dir, const std::string& stem, const equilibrium::Diagram& d,
                         const std::filesystem::path& csv, bool schematic, const std::string& title);
 

@@ -84,7 +84,7 @@ void run_diagram(const DiagramCli& c) {
   std::ostringstream t1, t2;
   std::ostringstream params;
   params << partner << ", ω = " << o.setup.material.work_of_adhesion * 1e3 << " mJ/m^2, μ_f = "
-         << o.setup.material.friction << ", θ_{crit} = " << o.setup.material.critical_rolling_angle << ", E = "
+         << o.setup.material.friction << ", " << figures::rolling_yield_label(o.setup.material) << ", E = "
          << o.setup.material.youngs_modulus << " Pa, ν = " << o.setup.material.poisson_ratio << ", lever "
          << (o.lever == eq::Lever::radius ? "r_p" : "r_p - δ/2");
   t1 << "Two-particle equilibrium with the DEM's contact laws (below a line: equilibrium)\\n{/*0.85 " << params.str()

@@ -74,6 +74,21 @@ else
   echo "FAIL: point"; fail=$((fail+1))
 fi
 
+# The reading of the rolling yield: with xi_crit = theta_crit R the rolling lines of all sizes coincide in F/F_C (0.02 F_C
+# at 90 degrees for each), with one length for every size (the paper's Fig. 10) they shift left as r_p grows
+# (4 xi_crit/r_p: 0.2, 0.02, 0.004 F_C for 1, 10, 50 um at 50 nm), and the title says which reading it draws.
+if "$adem" equilibrium diagram --out "$work/r1" > "$work/r1.txt" && "$adem" equilibrium diagram --critical-rolling-length 5e-8 \
+     --out "$work/r3" > "$work/r3.txt" \
+   && [ "$(grep -c 'rolling 0.02 F_C' "$work/r1.txt")" = 3 ] \
+   && grep -q 'r_p = 1 µm .*rolling 0.2 F_C' "$work/r3.txt" && grep -q 'r_p = 10 µm .*rolling 0.02 F_C' "$work/r3.txt" \
+   && grep -q 'r_p = 50 µm .*rolling 0.004 F_C' "$work/r3.txt" \
+   && grep -q 'set title.*θ_{crit} = 0.01 (ξ_{crit} = θ_{crit} R)' "$work/r1/equilibrium_diagram.gp" \
+   && grep -q 'set title.*ξ_{crit} = 50 nm, one length for every size' "$work/r3/equilibrium_diagram.gp"; then
+  passed=$((passed+1))
+else
+  echo "FAIL: rolling-yield readings in the diagram"; cat "$work/r1.txt" "$work/r3.txt"; fail=$((fail+1))
+fi
+
 # verify: a small run agrees.
 if "$adem" equilibrium verify --radius 10e-6 --angles 3 --out "$work/v" >/dev/null && [ -s "$work/v/verification.csv" ] \
    && grep -q '"agree": 12' "$work/v/verification.json"; then
