@@ -39,7 +39,8 @@ TimeScales time_scales(const PairConstants& pc, NormalModel model, double impact
   // Hertz estimate of the deepest overlap of the impact; adhesion only deepens it a little at these speeds,
   // and the JKR equilibrium overlap bounds it from below.
   const double delta_impact = std::pow(15.0 * pc.m_eff * v * v / (16.0 * pc.E * std::sqrt(pc.R)), 0.4);
-  const double c_H = 0.8 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9);
+  static const double c_H = 0.8 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9);  // (once: the adaptive step
+                                                                                        // asks every step)
   ts.collision = v > 0.0 ? c_H * delta_impact / v : inf;  // (t_H ∝ v^(-1/5): no impact, no collision time)
   // The deepest state the periods must cover: the impact's, or the Hertz overlap δ = a²/R of the given radius.
   const double delta_max = std::max(delta_impact, min_contact_radius * min_contact_radius / pc.R);
