@@ -348,4 +348,21 @@ Solution max_force(const Problem& p, double theta, const SolverOptions& o) {
   return b;
 }
 
+PointAssessment assess_point(const Problem& p, double theta, double force) {
+  PointAssessment a;
+  a.loads = loads(p, theta, force);
+  a.margins = margins(p, theta, force);
+  if (!p.adhesive) return a;
+  const Solution sol = max_force(p, theta);
+  a.max_force = sol.force;
+  a.binding = sol.binding;
+  for (auto lim : {Limit::sliding, Limit::rolling}) {
+    Problem q = p;
+    q.sliding = lim == Limit::sliding;
+    q.rolling = lim == Limit::rolling;
+    (lim == Limit::sliding ? a.max_force_sliding : a.max_force_rolling) = max_force(q, theta).force;
+  }
+  return a;
+}
+
 }  // namespace adem::equilibrium

@@ -29,6 +29,7 @@
 // available alone (max_force_bracket) as an independent reference. Only JKR (ω > 0) has a maximal load: without adhesion the
 // sliding limit is independent of F, the DEM's rolling resistance vanishes, and the Hertz pressure line is a
 // minimal load (balance.hpp: hertz_line_force).
+#include <limits>
 #include <string>
 
 #include "equilibrium/balance.hpp"
@@ -61,5 +62,18 @@ struct Solution {
 Solution max_force(const Problem& p, double theta, const SolverOptions& o = {});
 // The independent one-dimensional reference (bracketing along the balance).
 Solution max_force_bracket(const Problem& p, double theta, double force_cap = 1e8);
+
+// One configuration (adem equilibrium point): the loads and margins at (θ, F), and — with adhesion, where a largest
+// load exists — the largest load at θ overall, which limit binds there, and the largest load each limit alone
+// allows (the other one switched off). Without adhesion the largest loads are NaN and binding is Limit::none.
+struct PointAssessment {
+  Loads loads;
+  Margins margins;
+  double max_force = std::numeric_limits<double>::quiet_NaN();  // [N]; +inf: unlimited
+  Limit binding = Limit::none;
+  double max_force_sliding = std::numeric_limits<double>::quiet_NaN();
+  double max_force_rolling = std::numeric_limits<double>::quiet_NaN();
+};
+PointAssessment assess_point(const Problem& p, double theta, double force);
 
 }  // namespace adem::equilibrium

@@ -169,23 +169,16 @@ void run_point(const PointCli& c) {
                                    eq::parse_rolling_model("rolling_model", c.rolling_model));
   p.compliant = parse_geometry(c.geometry);
   const double theta = c.theta * deg;
-  const eq::Loads l = eq::loads(p, theta, c.force);
-  const eq::Margins m = eq::margins(p, theta, c.force);
-  // Largest load at this angle, overall and per limit (JKR only: without adhesion there is no maximal load).
+  const eq::PointAssessment a = eq::assess_point(p, theta, c.force);
+  const eq::Loads& l = a.loads;
+  const eq::Margins& m = a.margins;
+  const double F_max = a.max_force;
+  const eq::Limit binding = a.binding;
   json jmax = nullptr, jper = json::object();
-  double F_max = std::nan("");
-  eq::Limit binding = eq::Limit::none;
   if (p.adhesive) {
-    const eq::Solution sol = eq::max_force(p, theta);
-    F_max = sol.force;
-    binding = sol.binding;
-    jmax = finite_or_null(sol.force);
-    for (auto lim : {eq::Limit::sliding, eq::Limit::rolling}) {
-      eq::Problem q = p;
-      q.sliding = lim == eq::Limit::sliding;
-      q.rolling = lim == eq::Limit::rolling;
-      jper[eq::to_string(lim)] = finite_or_null(eq::max_force(q, theta).force);
-    }
+    jmax = finite_or_null(F_max);
+    jper["sliding"] = finite_or_null(a.max_force_sliding);
+    jper["rolling"] = finite_or_null(a.max_force_rolling);
   }
   json j;
   j["setup"] = to_json(s);

@@ -290,3 +290,25 @@ TEST_CASE("report: NLopt vs closed forms and the bracketing reference", "[.][rep
     row("compliant rolling, contact-point, r_p = " + radius_tag(r), c, false);
   }
 }
+
+// adem equilibrium point's assessment: the largest load at θ is the smaller of what each limit alone allows, the
+// limit that binds is that one, and the margins at a load below it hold; without adhesion there is no largest load.
+TEST_CASE("a point's assessment: the largest load is the binding limit's, per limit alone", "[solver][point]") {
+  const Problem p = make_problem(spheres(10e-6, 10e-6), 0.0, Lever::radius, RollingModel::dem);
+  for (double theta_deg : {5.0, 30.0, 60.0}) {
+    CAPTURE(theta_deg);
+    const double theta = theta_deg * deg;
+    const PointAssessment a = assess_point(p, theta, 0.0);
+    REQUIRE(std::isfinite(a.max_force));
+    const double smaller = std::min(a.max_force_sliding, a.max_force_rolling);
+    CHECK_THAT(a.max_force, WithinRel(smaller, tolerance));
+    CHECK(a.binding == (a.max_force_rolling < a.max_force_sliding ? Limit::rolling : Limit::sliding));
+    CHECK(assess_point(p, theta, 0.5 * a.max_force).margins.holds);
+    CHECK_FALSE(assess_point(p, theta, 1.5 * a.max_force).margins.holds);
+  }
+  adem::twobody::PairSetup hertz = spheres(10e-6, 10e-6);
+  hertz.model = adem::contact::NormalModel::hertz;
+  const PointAssessment h = assess_point(make_problem(hertz, 0.0, Lever::radius, RollingModel::dem), 10.0 * deg, 1e-9);
+  CHECK(std::isnan(h.max_force));
+  CHECK(h.binding == Limit::none);
+}
