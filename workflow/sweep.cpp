@@ -184,7 +184,6 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
       const auto v = (*p)["stream_below_ad"].value<double>();
       if (!v || !(*v > 0.0) || !std::isfinite(*v))
         throw InputError("plan.stream_below_ad", "must be a number > 0 (the Ad below which a case is released as a stream)");
-      plan.stream_below_ad = *v;
       plan.regimes.push_back({"plan.stream_below_ad", *v, {{"deposition.mode", "\"stream\""}}});
     }
     plan.name = (*p)["name"].value_or(std::string(file.stem().string()));

@@ -56,7 +56,6 @@ struct SweepCase {
 struct SweepPlan {
   std::string name;
   std::string description;
-  std::optional<double> stream_below_ad;  // [plan] stream_below_ad: cases below this Ad release as a stream
   std::vector<SweepRegime> regimes;       // [plan] stream_below_ad first, then the [[regime]] tables, in order
   std::vector<std::string> varied_keys;  // keys whose value differs between cases (the table's columns)
   std::vector<SweepCase> cases;

@@ -64,10 +64,10 @@ struct Deposition::Setup {
                            check::format_value(ts.stability_limit) + " s of this scene (fraction <= " +
                            check::format_value(ts.stability_limit / ts.shortest()) + ")");
     const double r = cfg.particle.radius;
-    step = core::StepSize(pp, pw, model, dt / ts.shortest(), dt, cfg.run.max_step_ratio, cfg.run.skin * r);
     range = std::visit([&](const auto& l) { return l.range(pp); }, law);
     range = std::max(range, std::visit([&](const auto& l) { return l.range(pw); }, law));
     skin = cfg.run.skin * r;
+    step = core::StepSize(pp, pw, model, dt / ts.shortest(), dt, cfg.run.max_step_ratio, skin);
     const double mass = cfg.particle.mass();
     sleep.speed = cfg.run.sleep_velocity > 0.0
                       ? cfg.run.sleep_velocity
