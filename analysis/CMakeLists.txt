@@ -12,6 +12,7 @@ add_library(adem_analysis
   readers.cpp
   report.cpp
   calibration.cpp
+  study.cpp
   scene_packing.cpp
 )
 target_include_directories(adem_analysis PUBLIC ${PROJECT_SOURCE_DIR})

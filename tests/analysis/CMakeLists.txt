@@ -5,6 +5,7 @@ adem_test(test_analysis unit adem_analysis SOURCES
   test_ensemble.cpp
   test_readers.cpp
   test_calibration.cpp
+  test_study.cpp
 )
 target_compile_definitions(test_analysis PRIVATE ADEM_ANALYSIS_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
