@@ -109,6 +109,9 @@ Matrix settings_matrix(bool quick) {
   m.settings.push_back(
       {"skin*0.5", "neighbour skin " + num(0.5 * s0) + " r_p", {"run.skin=" + num(0.5 * s0)}, false});
   m.settings.push_back({"skin*3", "neighbour skin " + num(3 * s0) + " r_p", {"run.skin=" + num(3 * s0)}, false});
+  // The adaptive step between impacts (docs/deposition.md "Integration"): dt0 at every impact, up to 8 dt0 between.
+  m.settings.push_back({"adaptive-step", "the adaptive time step, up to 8 dt0 (run.max_step_ratio)",
+                        {"run.max_step_ratio=8"}, false});
   return m;
 }
 
@@ -116,12 +119,13 @@ namespace {
 
 // The rows the rebounding and the dense scene run: the sticking matrix's own (one definition, so that the combined
 // front compares like with like) that change the collision itself (the time step, the reduced stiffness), the
-// sleep, skin and flight settings that were cheaper than the defaults in the sticking scene, and sleep-time*2.
+// sleep, skin and flight settings that were cheaper than the defaults in the sticking scene, sleep-time*2 and the
+// adaptive step.
 std::vector<Setting> shared_rows(bool quick) {
   std::vector<std::string> names = {"default", "dt*2", "stiffness/10"};
   if (!quick)
     names = {"default", "dt*1.5", "dt*2", "stiffness/10", "no-flight", "sleep-energy*10", "sleep-time*0.5",
-             "sleep-time*2", "skin*0.5"};
+             "sleep-time*2", "skin*0.5", "adaptive-step"};
   std::vector<Setting> rows;
   const Matrix sticking = settings_matrix(false);
   for (const auto& name : names)
@@ -185,8 +189,8 @@ Matrix dense_matrix(bool quick) {
 // Impacts here are captured but the weak adhesion lets the packing creep and the bed is woken again and again, so
 // the sleep rule, the analytic and the rigid flights are measured where they act least alike to the sticking
 // scene. The reference is the sticking scene's full run (sleep and flights off, half the default step); at
-// N = 50 it costs about 2.2 times a default run (12.8 s against 5.8 s, one seed). The rows: shared_rows, with the
-// rigid flights off and the adaptive time step as rows of their own.
+// N = 50 it costs about 2.2 times a default run (12.8 s against 5.8 s, one seed). The rows: shared_rows (the
+// adaptive step among them), with the rigid flights off as a row of its own.
 Matrix corner_matrix(bool quick) {
   Matrix m;
   const scene::SceneConfig defaults;
@@ -201,9 +205,6 @@ Matrix corner_matrix(bool quick) {
   m.settings = shared_rows(quick);
   m.settings.push_back({"no-rigid-flight", "single analytic flights only (no rigid flights of bound clusters)",
                         {"run.rigid_flight=false"}, false});
-  if (!quick)
-    m.settings.push_back({"adaptive-step", "the adaptive time step, up to 8 dt0 (run.max_step_ratio)",
-                          {"run.max_step_ratio=8"}, false});
   return m;
 }
 
