@@ -284,4 +284,13 @@ void write_h5(const Diagram& d, const DiagramOptions& o, const std::filesystem::
   w.commit();
 }
 
+LineSummary summarize(const RadiusLines& rl) {
+  LineSummary s;
+  s.sliding_at_90_over_fc = rl.force_sliding.back() / rl.F_C;
+  s.rolling_at_90_over_fc = rl.force_rolling.back() / rl.F_C;
+  s.pressure_at_90_over_fc = rl.force_pressure.back() / rl.F_C;
+  for (double th : rl.theta_hertz) s.hertz_max_angle_deg = std::max(s.hertz_max_angle_deg, th);
+  return s;
+}
+
 }  // namespace adem::equilibrium

@@ -61,6 +61,15 @@ struct Diagram {
 
 Diagram compute_diagram(const DiagramOptions& o);
 
+// What the diagram's summary reports of one radius: the largest load each limit holds with the contact plane
+// vertical (θ = 90°, the last angle of the table) in units of F_C (+inf where the limit never binds), and the
+// steepest angle the Hertz (non-adhesive) line reaches on the force grid.
+struct LineSummary {
+  double sliding_at_90_over_fc = 0.0, rolling_at_90_over_fc = 0.0, pressure_at_90_over_fc = 0.0;
+  double hertz_max_angle_deg = 0.0;
+};
+LineSummary summarize(const RadiusLines& rl);
+
 // Files (atomic): lines on the force grid (wide CSV, one column per line and radius), the F_max(θ) table, and
 // both in one HDF5 file with the parameters as attributes (`attributes`: extra string attributes on "/").
 void write_lines_csv(const Diagram& d, const std::filesystem::path& path);

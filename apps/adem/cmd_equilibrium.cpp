@@ -104,16 +104,15 @@ void run_diagram(const DiagramCli& c) {
   j["wall_time_s"] = t_total;
   j["max_rel_disagreement_nlopt_vs_closed_forms"] = d.max_rel_disagreement;
   for (const auto& rl : d.lines) {
+    const eq::LineSummary ls = eq::summarize(rl);
     json r;
     r["radius"] = rl.radius;
     r["critical_force"] = rl.F_C;
     r["weight"] = rl.weight;
-    r["sliding_force_at_90deg_over_fc"] = finite_or_null(rl.force_sliding.back() / rl.F_C);
-    r["rolling_force_at_90deg_over_fc"] = finite_or_null(rl.force_rolling.back() / rl.F_C);
-    r["pressure_force_at_90deg_over_fc"] = finite_or_null(rl.force_pressure.back() / rl.F_C);
-    double hertz_max = 0.0;
-    for (double th : rl.theta_hertz) hertz_max = std::max(hertz_max, th);
-    r["hertz_max_angle_deg"] = hertz_max;
+    r["sliding_force_at_90deg_over_fc"] = finite_or_null(ls.sliding_at_90_over_fc);
+    r["rolling_force_at_90deg_over_fc"] = finite_or_null(ls.rolling_at_90_over_fc);
+    r["pressure_force_at_90deg_over_fc"] = finite_or_null(ls.pressure_at_90_over_fc);
+    r["hertz_max_angle_deg"] = ls.hertz_max_angle_deg;
     r["max_rel_disagreement_nlopt"] = rl.max_rel_disagreement;
     r["nlopt_fallbacks"] = rl.nlopt_fallbacks;
     j["lines"].push_back(r);
@@ -123,13 +122,11 @@ void run_diagram(const DiagramCli& c) {
   std::printf("equilibrium diagram: %zu radii, axis %s, lever %s, %d forces x %d angles, %.3f s (%.3f s with files)\n",
               d.lines.size(), eq::to_string(d.axis), eq::to_string(d.lever), o.points, o.angles, t_compute, t_total);
   for (const auto& rl : d.lines) {
-    double hertz_max = 0.0;
-    for (double th : rl.theta_hertz) hertz_max = std::max(hertz_max, th);
+    const eq::LineSummary ls = eq::summarize(rl);
     std::printf("  r_p = %-8s F_C = %.4g N, weight = %.4g N | at 90 deg: sliding %.4g F_C, rolling %.4g F_C, "
                 "pressure view %.4g F_C | Hertz line <= %.3g deg | NLopt vs closed forms %.2g\n",
-                micron(rl.radius).c_str(), rl.F_C, rl.weight, rl.force_sliding.back() / rl.F_C,
-                rl.force_rolling.back() / rl.F_C, rl.force_pressure.back() / rl.F_C, hertz_max,
-                rl.max_rel_disagreement);
+                micron(rl.radius).c_str(), rl.F_C, rl.weight, ls.sliding_at_90_over_fc, ls.rolling_at_90_over_fc,
+                ls.pressure_at_90_over_fc, ls.hertz_max_angle_deg, rl.max_rel_disagreement);
   }
   std::printf("  wrote %s/{equilibrium_lines.csv,equilibrium_forces.csv,equilibrium.h5,summary.json}\n",
               dir.c_str());

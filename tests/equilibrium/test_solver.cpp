@@ -1,6 +1,7 @@
 // The NLopt equilibrium solver against the closed forms, and where there are none against the independent
 // bracketing reference (issue acceptance 1: agreement to 1e-6 relative along every line, over a grid of θ).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -195,6 +196,18 @@ TEST_CASE("diagram: lines, region and the NLopt cross-check table", "[solver][di
   // Default axis F/F_C, 1e-3 ... 1e3: light loads hold up to 90°, heavy ones only near 0°.
   CHECK(d.lines[0].theta_sliding.front() == 90.0);
   CHECK(d.lines[0].theta_rolling.back() < 0.1);
+  {  // the summary: the table's θ = 90° row in F_C, the steepest Hertz angle (below the μ_f = 0.3 cap, above 0)
+    REQUIRE(d.angles_deg.back() == 90.0);
+    const RadiusLines& rl = d.lines[1];
+    const LineSummary ls = summarize(rl);
+    CHECK(ls.sliding_at_90_over_fc == rl.force_sliding.back() / rl.F_C);
+    CHECK(ls.rolling_at_90_over_fc == rl.force_rolling.back() / rl.F_C);
+    CHECK(ls.rolling_at_90_over_fc < ls.sliding_at_90_over_fc);  // rolling breaks first, also at 90°
+    CHECK(ls.pressure_at_90_over_fc == rl.force_pressure.back() / rl.F_C);
+    CHECK(ls.hertz_max_angle_deg == *std::max_element(rl.theta_hertz.begin(), rl.theta_hertz.end()));
+    CHECK(ls.hertz_max_angle_deg > 0.0);
+    CHECK(ls.hertz_max_angle_deg <= std::atan(0.3) / deg + 1e-9);
+  }
   {  // files: the HDF5 data read back
     const auto dir = std::filesystem::temp_directory_path() / "adem_test_equilibrium_diagram";
     std::filesystem::remove_all(dir);
