@@ -54,9 +54,9 @@ Result deposit(const Run& r) {
   cfg.run.seed = r.seed;
   if (r.youngs_modulus > 0.0) cfg.material.youngs_modulus = r.youngs_modulus;
   if (r.gravity > 0.0) cfg.deposition.gravity = r.gravity;
-  // The figures' protocol and reading (workflow/sweep.hpp, analysis/profile.hpp): a stream below Ad = 0.3, and φ, Z
-  // of the slab under the mean surface height.
-  if (scene::adhesion_parameter(cfg) < workflow::paper_stream_below_ad) cfg.deposition.mode = "stream";
+  // The figures' protocol and reading (workflow/sweep.hpp, analysis/profile.hpp): a stream below Ad = 0.3, the
+  // adaptive step below 0.01, and φ, Z of the slab under the mean surface height.
+  workflow::apply_paper_protocol(cfg);
   scene::resolve(cfg);
   scene::Deposition dep(cfg);
   Result out;
