@@ -4,7 +4,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <sstream>
 
 #include "dem/common/check.hpp"
 #include "dem/common/error.hpp"

@@ -8,11 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "analysis/ensemble.hpp"
 #include "analysis/report.hpp"
-#include "analysis/study.hpp"
 
 namespace adem::figures {
 
@@ -24,10 +21,5 @@ bool profile_plot(const analysis::PackingAnalysis& a, const std::filesystem::pat
 // ensemble_phi.png and ensemble_z.png from dir/ensemble.csv; returns the names made.
 std::vector<std::string> ensemble_plots(const analysis::PhiFit& phi, const analysis::ZFit& z,
                                         const analysis::EnsembleOptions& eo, const std::filesystem::path& dir);
-
-// The outputs of adem analyze for a study, each file atomically: per packing its CSV tables and (plots) its plots
-// in dir or dir/NAME, the ensemble's table and plots in dir, and dir/analysis.json, which it returns (every
-// packing's analysis with its folder and outputs, the ensemble or null; docs/analysis.md, "Outputs").
-nlohmann::json write_study(const analysis::Study& s, const std::filesystem::path& dir, bool plots);
 
 }  // namespace adem::figures

@@ -9,7 +9,7 @@
 #include "analysis/study.hpp"
 #include "commands.hpp"
 #include "dem/common/check.hpp"
-#include "figures/packing_plots.hpp"
+#include "figures/analysis_outputs.hpp"
 #include "workflow/gnuplot.hpp"
 
 namespace adem::cli {

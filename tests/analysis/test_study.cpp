@@ -71,10 +71,27 @@ TEST_CASE("analysis study: the tables of a packing, with and without a contact l
     for (const auto& [name, text] : packing_tables(a)) n.push_back(name);
     return n;
   };
-  const Packing p = fixtures::simple_cubic(4, 4, 6, 1e-6);
+  Packing p = fixtures::simple_cubic(4, 4, 6, 1e-6);
   const PackingAnalysis bare = analyze(p);
   CHECK(names(bare) == std::vector<std::string>{"pz.csv", "gr.csv", "profile.csv"});
   for (const auto& [name, text] : packing_tables(bare)) CHECK_FALSE(text.empty());
+  // Every lattice contact with a normal and a tangential force spread over a decade: the force histograms join.
+  std::vector<Contact> cs;
+  for (const auto& [i, j] : geometric_contacts(p)) {
+    Contact c;
+    c.i = static_cast<std::int64_t>(i);
+    c.j = static_cast<std::int64_t>(j);
+    const double f = 1e-9 * (1.0 + static_cast<double>(cs.size() % 10));
+    c.normal_force = cs.size() % 5 == 0 ? -0.3 * f : f;
+    c.tangential_force = adem::Vec3(0.2 * f, 0.1 * f, 0.0);
+    cs.push_back(c);
+  }
+  p.contacts = cs;
+  const PackingAnalysis loaded = analyze(p);
+  REQUIRE(loaded.forces.available);
+  CHECK(names(loaded) == std::vector<std::string>{"pz.csv", "gr.csv", "profile.csv", "pf_signed_lin.csv",
+                                                  "pf_normal_lin.csv", "pf_normal_log.csv", "pf_tangential_lin.csv",
+                                                  "pf_tangential_log.csv"});
 }
 
 TEST_CASE("analysis study: a bad input anywhere stops the study with one error naming it", "[analysis][study]") {
