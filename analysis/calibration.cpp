@@ -13,6 +13,7 @@
 
 #include "dem/common/check.hpp"
 #include "dem/common/error.hpp"
+#include "dem/common/format.hpp"
 
 namespace adem::analysis::calibration {
 
@@ -300,6 +301,50 @@ std::vector<Point> aggregate(const std::vector<Sample>& samples) {
       out[k].Z_sd = std::sqrt(vz / (n - 1.0));
     }
   }
+  return out;
+}
+
+nlohmann::json calibration_json(const std::string& sweep, const std::string& label, const Target& t,
+                                const Surrogate& s, const Result& r) {
+  nlohmann::json j;
+  j["sweep"] = sweep;
+  j["label"] = label;
+  j["target"] = {{"volume_fraction", t.volume_fraction},
+                 {"coordination_number", t.coordination},
+                 {"volume_fraction_scale", t.phi_scale},
+                 {"coordination_scale", t.Z_scale}};
+  j["surrogate"] = {{"basis", "1, u, e, u^2, u e, e^2 with u = log10(E/Pa)"},
+                    {"volume_fraction", s.phi},
+                    {"coordination_number", s.Z},
+                    {"volume_fraction_rms_residual", s.phi_rms},
+                    {"coordination_rms_residual", s.Z_rms},
+                    {"runs", s.samples},
+                    {"distinct_points", s.distinct_points},
+                    {"youngs_modulus_range", {std::pow(10.0, s.u_min), std::pow(10.0, s.u_max)}},
+                    {"restitution_range", {s.e_min, s.e_max}}};
+  j["calibrated"] = {{"youngs_modulus", r.youngs_modulus},
+                     {"restitution", r.restitution},
+                     {"predicted_volume_fraction", r.volume_fraction},
+                     {"predicted_coordination_number", r.coordination},
+                     {"misfit", r.misfit},
+                     {"on_boundary", r.on_boundary},
+                     {"starts", r.starts},
+                     {"nlopt_status", r.nlopt_status}};
+  return j;
+}
+
+std::string calibration_text(const std::string& sweep, const Target& t, const Surrogate& s, const Result& r) {
+  using common::printf_string;
+  std::string out = printf_string("sweep        %s: %zu runs, %zu distinct (E, e); E in [%.3g, %.3g] Pa, e in [%.3g, %.3g]\n",
+                                  sweep.c_str(), s.samples, s.distinct_points, std::pow(10.0, s.u_min),
+                                  std::pow(10.0, s.u_max), s.e_min, s.e_max);
+  out += printf_string("surrogate    quadratic in (log10 E, e); RMS residual phi %.4f, Z %.4f (includes the seed scatter)\n",
+                       s.phi_rms, s.Z_rms);
+  out += printf_string("target       phi = %.4f (scale %.3g), Z = %.4f (scale %.3g)\n", t.volume_fraction, t.phi_scale,
+                       t.coordination, t.Z_scale);
+  out += printf_string("calibrated   E = %.4g Pa, e = %.4f -> phi = %.4f, Z = %.4f, misfit chi2 = %.4g%s\n",
+                       r.youngs_modulus, r.restitution, r.volume_fraction, r.coordination, r.misfit,
+                       r.on_boundary ? " (on the sweep's boundary: the target may lie outside its range)" : "");
   return out;
 }
 

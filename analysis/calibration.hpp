@@ -16,6 +16,7 @@
 // χ² = 0 when the target is inside the surrogate's range, otherwise the closest point of the box.
 #include <array>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,14 @@ struct Result {
 
 // Throws InputError ("target") for non-positive scales.
 Result calibrate(const Surrogate& s, const Target& t);
+
+// calibration.json's record of a calibration (without the verification): the sweep and label it read, the
+// target with its scales, the surrogate (basis, coefficients, residuals, ranges) and the calibrated point.
+nlohmann::json calibration_json(const std::string& sweep, const std::string& label, const Target& t,
+                                const Surrogate& s, const Result& r);
+// The four lines `adem calibrate` prints of it: the sweep's range, the surrogate's residuals, the target, the
+// calibrated (E, e) and what the surrogate predicts there.
+std::string calibration_text(const std::string& sweep, const Target& t, const Surrogate& s, const Result& r);
 
 // Reads the runs of a sweep: DIR/summary.json (preferred) or DIR/summary.csv, or the file itself. Columns used:
 // material.youngs_modulus, material.restitution, volume_fraction, coordination_number, label, seed; a key that

@@ -1,7 +1,6 @@
 #include "analysis/report.hpp"
 
 #include <chrono>
-#include <cstdarg>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -9,6 +8,7 @@
 
 #include "dem/common/check.hpp"
 #include "dem/common/error.hpp"
+#include "dem/common/format.hpp"
 
 namespace adem::analysis {
 
@@ -19,14 +19,7 @@ using nlohmann::json;
 // JSON has no infinity: an open upper range end is written as null.
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-[[gnu::format(printf, 1, 2)]] std::string printf_string(const char* fmt, ...) {
-  char buf[1024];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, args);
-  va_end(args);
-  return buf;
-}
+using common::printf_string;
 
 json tail_json(const TailFits& t) {
   json j;

@@ -21,8 +21,8 @@ add_library(adem_core ${ADEM_CORE_SOURCES})
 target_link_libraries(adem_core PUBLIC adem_contact PRIVATE adem_warnings OpenMP::OpenMP_CXX)
 
 set(ADEM_TWOBODY_SOURCES twobody/two_body.cpp twobody/experiments.cpp)
-add_library(adem_twobody ${ADEM_TWOBODY_SOURCES})
-target_link_libraries(adem_twobody PUBLIC adem_core PRIVATE adem_warnings)
+add_library(adem_twobody ${ADEM_TWOBODY_SOURCES} twobody/report.cpp)
+target_link_libraries(adem_twobody PUBLIC adem_core nlohmann_json::nlohmann_json PRIVATE adem_warnings)
 
 if(ADEM_TESTS)
   # The same two layers with a deliberate fault in the force pass (the reaction on j halved): the two-body tests

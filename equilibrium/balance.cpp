@@ -25,6 +25,14 @@ RollingModel parse_rolling_model(const std::string& key, const std::string& name
   throw InputError(key, "must be one of dem, pressure, got '" + name + "'");
 }
 
+bool parse_compliant_geometry(const std::string& key, const std::string& name) {
+  if (name == "rigid") return false;
+  if (name == "compliant") return true;
+  throw InputError(key, "must be one of rigid, compliant, got '" + name + "'");
+}
+
+const char* geometry_name(bool compliant) { return compliant ? "compliant" : "rigid"; }
+
 const char* to_string(Lever l) { return l == Lever::radius ? "radius" : "contact-point"; }
 const char* to_string(RollingModel m) { return m == RollingModel::dem ? "dem" : "pressure"; }
 const char* to_string(Limit l) {

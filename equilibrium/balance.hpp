@@ -52,6 +52,9 @@ enum class Limit { none, sliding, rolling, pull_off };
 
 Lever parse_lever(const std::string& key, const std::string& name);
 RollingModel parse_rolling_model(const std::string& key, const std::string& name);
+// "rigid" (balance at θ) → false, "compliant" (at θ turned by the springs' elastic displacement) → true.
+bool parse_compliant_geometry(const std::string& key, const std::string& name);
+const char* geometry_name(bool compliant);
 const char* to_string(Lever l);
 const char* to_string(RollingModel m);
 const char* to_string(Limit l);

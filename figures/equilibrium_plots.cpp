@@ -133,4 +133,26 @@ bool equilibrium_figure(const fs::path& dir, const std::string& stem, const eq::
 }
 
 
+bool write_equilibrium_diagram(const fs::path& dir, const eq::Diagram& d, const eq::DiagramOptions& o,
+                               const std::vector<std::pair<std::string, std::string>>& attributes) {
+  const fs::path lines_csv = dir / "equilibrium_lines.csv";
+  eq::write_lines_csv(d, lines_csv);
+  eq::write_forces_csv(d, dir / "equilibrium_forces.csv");
+  eq::write_h5(d, o, dir / "equilibrium.h5", attributes);
+  const std::string partner =
+      o.setup.plane ? "sphere on a plane" : (o.radius_2 > 0.0 ? "sphere on a sphere" : "equal spheres");
+  std::ostringstream params;
+  params << partner << ", ω = " << o.setup.material.work_of_adhesion * 1e3 << " mJ/m^2, μ_f = "
+         << o.setup.material.friction << ", " << rolling_yield_label(o.setup.material) << ", E = "
+         << o.setup.material.youngs_modulus << " Pa, ν = " << o.setup.material.poisson_ratio << ", lever "
+         << (o.lever == eq::Lever::radius ? "r_p" : "r_p - δ/2");
+  const std::string t1 =
+      "Two-particle equilibrium with the DEM's contact laws (below a line: equilibrium)\\n{/*0.85 " + params.str() + "}";
+  const std::string t2 =
+      "Two-particle equilibrium, the paper's front/rear-force view of the rolling limit\\n{/*0.85 " + params.str() + "}";
+  const bool png1 = equilibrium_figure(dir, "equilibrium_diagram", d, lines_csv, false, t1);
+  const bool png2 = equilibrium_figure(dir, "equilibrium_schematic", d, lines_csv, true, t2);
+  return png1 && png2;
+}
+
 }  // namespace adem::figures

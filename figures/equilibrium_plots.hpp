@@ -5,6 +5,8 @@
 // region of the largest radius shaded; drawn from equilibrium_lines.csv (equilibrium::write_lines_csv).
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "dem/contact/material.hpp"
 #include "equilibrium/diagram.hpp"
@@ -18,6 +20,13 @@ namespace adem::figures {
 // "ξ_{crit} = 50 nm, one length for every size" when material.critical_rolling_length is set (docs/reproduction.md,
 // "Readings of the rolling yield"; only the fixed length draws the paper's Fig. 10 per-size rolling lines).
 std::string rolling_yield_label(const contact::Material& m);
+
+// The diagram's files in dir: equilibrium_lines.csv, equilibrium_forces.csv, equilibrium.h5 (with the given
+// provenance attributes) and the two figures (the DEM's limits; the paper's front/rear-force view), titled with
+// the partner, ω, μ_f, the rolling-yield reading, E, ν and the lever. False when a figure could not be drawn.
+bool write_equilibrium_diagram(const std::filesystem::path& dir, const equilibrium::Diagram& d,
+                               const equilibrium::DiagramOptions& o,
+                               const std::vector<std::pair<std::string, std::string>>& attributes);
 
 bool equilibrium_figure(const std::filesystem::path& dir, const std::string& stem, const equilibrium::Diagram& d,
                         const std::filesystem::path& csv, bool schematic, const std::string& title);

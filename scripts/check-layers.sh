@@ -18,7 +18,7 @@ layers=(
   "analysis:dem/common dem/contact dem/core dem/io dem/scene"
   "workflow:dem/common dem/contact dem/core dem/io dem/scene analysis"
   "validation:dem/common dem/contact dem/core dem/twobody dem/io dem/scene equilibrium analysis workflow"
-  "figures:dem/common dem/contact dem/core dem/io dem/scene equilibrium analysis workflow"
+  "figures:dem/common dem/contact dem/core dem/twobody dem/io dem/scene equilibrium analysis workflow"
   "bench:dem/common dem/contact dem/core dem/twobody dem/io dem/scene equilibrium analysis workflow validation"
   "apps:dem/common dem/contact dem/core dem/twobody dem/io dem/scene equilibrium analysis workflow validation figures bench"
 )

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "dem/common/error.hpp"
+#include "dem/common/format.hpp"
 #include "dem/io/atomic_file.hpp"
 #include "dem/scene/deposition.hpp"
 #include "dem/scene/packing_file.hpp"
@@ -130,6 +131,25 @@ std::vector<HeldOutRow> HeldOut::run(const std::function<void(const HeldOutRow&)
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+std::string held_out_header(std::int64_t count, const std::vector<std::int64_t>& seeds) {
+  using common::printf_string;
+  std::string t =
+      printf_string("verify       depositions at the calibrated (E, e), N = %lld, seeds", static_cast<long long>(count));
+  for (auto s : seeds) t += printf_string(" %lld", static_cast<long long>(s));
+  t += " (Table 1's N = 4000 rows are not run: they repeat rows 1, 3, 5 at L = 40 r_p)\n";
+  t += printf_string("  %-5s %-27s %8s %6s %6s | %7s %7s %7s | %6s %6s %6s | %7s\n", "case", "source", "Ad", "r_p um",
+                     "U0", "phi", "paper", "diff", "Z", "paper", "diff", "wall s");
+  return t;
+}
+
+std::string held_out_line(const HeldOutRow& h) {
+  const auto& pc = *h.paper;
+  return common::printf_string("  %-5s %-27s %8.3g %6.3g %6.3f | %7.4f %7.3f %+7.4f | %6.3f %6.2f %+6.3f | %7.1f\n",
+                               pc.label, h.source.c_str(), pc.ad, h.particle_radius * 1e6, h.velocity,
+                               h.volume_fraction, pc.volume_fraction, h.volume_fraction - pc.volume_fraction,
+                               h.coordination, pc.coordination, h.coordination - pc.coordination, h.wall_time_s);
 }
 
 }  // namespace adem::validation

@@ -36,6 +36,11 @@ struct HeldOutRow {
   nlohmann::json to_json() const;
 };
 
+// The verification's table as `adem calibrate --verify` prints it: the header (N, the seeds, the columns) and one
+// line per row (ours against the paper's φ and Z, the differences, the wall time).
+std::string held_out_header(std::int64_t count, const std::vector<std::int64_t>& seeds);
+std::string held_out_line(const HeldOutRow& h);
+
 // The verification of one calibration: constructing it loads the plan and checks the options and every case's
 // scene (InputError naming the option), so that nothing runs or is written on bad input; run() then deposits the
 // chosen cases in Table 3's order, telling `each` of every row as it is done.

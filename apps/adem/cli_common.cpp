@@ -50,24 +50,6 @@ std::string option_name(const std::string& key) {
   return "--" + name;
 }
 
-nlohmann::json to_json(const twobody::PairSetup& s) {
-  const auto& m = s.material;
-  nlohmann::json j;
-  j["model"] = contact::to_string(s.model);
-  j["radius"] = s.sphere_i.radius;
-  j["density"] = s.sphere_i.density;
-  if (s.plane) {
-    j["partner"] = "plane";
-  } else {
-    j["partner"] = "sphere";
-    j["radius_2"] = s.sphere_j.radius;
-    j["density_2"] = s.sphere_j.density;
-  }
-  for (const contact::MaterialField& f : contact::material_fields) j[f.name] = m.*f.member;
-  j["time_step_fraction"] = s.time_step_fraction;
-  return j;
-}
-
 void emit_json(const nlohmann::json& j, const std::string& path, bool to_stdout) {
   if (!path.empty()) io::write_text_atomically(path, j.dump(2) + "\n");
   if (to_stdout) std::cout << j.dump(2) << "\n";

@@ -26,8 +26,6 @@ std::string option_name(const std::string& key);
 // tree is gone, <prefix>/share/adem/plans beside <prefix>/bin/adem (cmake --install).
 std::string default_plans_dir();
 
-nlohmann::json to_json(const twobody::PairSetup& s);
-
 // Prints JSON to stdout (pretty) and, if path is not empty, writes it atomically to path.
 void emit_json(const nlohmann::json& j, const std::string& path, bool to_stdout);
 

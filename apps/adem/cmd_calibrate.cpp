@@ -45,18 +45,6 @@ struct CalibrateOptions {
   double reference_e = contact::Material{}.restitution;
 };
 
-nlohmann::json surrogate_json(const cal::Surrogate& s) {
-  return {{"basis", "1, u, e, u^2, u e, e^2 with u = log10(E/Pa)"},
-          {"volume_fraction", s.phi},
-          {"coordination_number", s.Z},
-          {"volume_fraction_rms_residual", s.phi_rms},
-          {"coordination_rms_residual", s.Z_rms},
-          {"runs", s.samples},
-          {"distinct_points", s.distinct_points},
-          {"youngs_modulus_range", {std::pow(10.0, s.u_min), std::pow(10.0, s.u_max)}},
-          {"restitution_range", {s.e_min, s.e_max}}};
-}
-
 // --sensitivity: the seed statistics of a one-factor-at-a-time sweep as a table (CSV, Markdown) and a figure:
 // φ and Z against E at e = reference e, and against e at E = reference E, one line per case label.
 void run_sensitivity(const CalibrateOptions& o) {
@@ -90,48 +78,15 @@ void run_calibrate(const CalibrateOptions& o) {
   std::optional<validation::HeldOut> verify;
   if (o.verify) verify.emplace(ho, r, io::Provenance{ADEM_VERSION, ADEM_GIT_REVISION});
 
-  nlohmann::json j;
+  nlohmann::json j = cal::calibration_json(o.sweep, o.label, o.target, sur, r);
   j["version"] = ADEM_VERSION;
-  j["sweep"] = o.sweep;
-  j["label"] = o.label;
-  j["target"] = {{"volume_fraction", o.target.volume_fraction},
-                 {"coordination_number", o.target.coordination},
-                 {"volume_fraction_scale", o.target.phi_scale},
-                 {"coordination_scale", o.target.Z_scale}};
-  j["surrogate"] = surrogate_json(sur);
-  j["calibrated"] = {{"youngs_modulus", r.youngs_modulus},
-                     {"restitution", r.restitution},
-                     {"predicted_volume_fraction", r.volume_fraction},
-                     {"predicted_coordination_number", r.coordination},
-                     {"misfit", r.misfit},
-                     {"on_boundary", r.on_boundary},
-                     {"starts", r.starts},
-                     {"nlopt_status", r.nlopt_status}};
-  std::printf("sweep        %s: %zu runs, %zu distinct (E, e); E in [%.3g, %.3g] Pa, e in [%.3g, %.3g]\n",
-              o.sweep.c_str(), sur.samples, sur.distinct_points, std::pow(10.0, sur.u_min), std::pow(10.0, sur.u_max),
-              sur.e_min, sur.e_max);
-  std::printf("surrogate    quadratic in (log10 E, e); RMS residual phi %.4f, Z %.4f (includes the seed scatter)\n",
-              sur.phi_rms, sur.Z_rms);
-  std::printf("target       phi = %.4f (scale %.3g), Z = %.4f (scale %.3g)\n", o.target.volume_fraction,
-              o.target.phi_scale, o.target.coordination, o.target.Z_scale);
-  std::printf("calibrated   E = %.4g Pa, e = %.4f -> phi = %.4f, Z = %.4f, misfit chi2 = %.4g%s\n", r.youngs_modulus,
-              r.restitution, r.volume_fraction, r.coordination, r.misfit,
-              r.on_boundary ? " (on the sweep's boundary: the target may lie outside its range)" : "");
+  std::cout << cal::calibration_text(o.sweep, o.target, sur, r);
 
   if (o.verify) {
-    std::printf("verify       depositions at the calibrated (E, e), N = %lld, seeds", static_cast<long long>(o.count));
-    for (auto s : o.seeds) std::printf(" %lld", static_cast<long long>(s));
-    std::printf(" (Table 1's N = 4000 rows are not run: they repeat rows 1, 3, 5 at L = 40 r_p)\n");
-    std::printf("  %-5s %-27s %8s %6s %6s | %7s %7s %7s | %6s %6s %6s | %7s\n", "case", "source", "Ad", "r_p um",
-                "U0", "phi", "paper", "diff", "Z", "paper", "diff", "wall s");
+    std::cout << validation::held_out_header(o.count, o.seeds);
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& row : verify->run([](const validation::HeldOutRow& h) {
-           const auto& pc = *h.paper;
-           std::printf("  %-5s %-27s %8.3g %6.3g %6.3f | %7.4f %7.3f %+7.4f | %6.3f %6.2f %+6.3f | %7.1f\n", pc.label,
-                       h.source.c_str(), pc.ad, h.particle_radius * 1e6, h.velocity, h.volume_fraction,
-                       pc.volume_fraction, h.volume_fraction - pc.volume_fraction, h.coordination, pc.coordination,
-                       h.coordination - pc.coordination, h.wall_time_s);
-           std::fflush(stdout);
+           std::cout << validation::held_out_line(h) << std::flush;
          }))
       rows.push_back(row.to_json());
     j["verify"] = {{"count", o.count}, {"seeds", o.seeds}, {"cases", rows}};

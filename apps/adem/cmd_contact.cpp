@@ -1,21 +1,18 @@
 // adem contact: the contact laws as a user tool (curve, collide, pulloff, threshold).
 #include <cmath>
-#include <cstdio>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <memory>
-#include <sstream>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "dem/common/check.hpp"
 #include "dem/io/atomic_file.hpp"
+#include "dem/twobody/report.hpp"
 
 namespace adem::cli {
 
 namespace {
-
-using nlohmann::json;
 
 struct CurveOptions {
   PairOptions pair;
@@ -28,27 +25,17 @@ struct CurveOptions {
 void run_curve(const CurveOptions& o) {
   const twobody::PairSetup s = resolve(o.pair);
   const contact::PairConstants pc = twobody::pair_constants(s);
-  const bool scaled = pc.delta_C > 0.0;  // δ_C, F_C exist whenever ω > 0 (also shown for Hertz, to compare)
-  const double scale = scaled ? pc.delta_C : 1e-3 * pc.R;
+  const double scale = pc.delta_C > 0.0 ? pc.delta_C : 1e-3 * pc.R;
   const double lo = std::isnan(o.min_overlap) ? -1.5 * scale : o.min_overlap;
   const double hi = std::isnan(o.max_overlap) ? 4.0 * scale : o.max_overlap;
   if (!std::isnan(o.min_overlap)) check::finite("min_overlap", lo);
   if (!std::isnan(o.max_overlap)) check::finite("max_overlap", hi);
   const auto pts = twobody::curve(s, lo, hi, o.points);
-  std::ostringstream csv;
-  csv.precision(12);
-  csv << "branch,delta_m,contact_radius_m,force_n,in_contact";
-  if (scaled) csv << ",delta_over_delta_c,a_over_a0,force_over_fc";
-  csv << "\n";
-  for (const auto& p : pts) {
-    csv << p.branch << ',' << p.delta << ',' << p.contact_radius << ',' << p.force << ',' << (p.in_contact ? 1 : 0);
-    if (scaled) csv << ',' << p.delta / pc.delta_C << ',' << p.contact_radius / pc.a0 << ',' << p.force / pc.F_C;
-    csv << "\n";
-  }
+  const std::string csv = twobody::curve_csv(pts, pc);
   if (o.out.empty()) {
-    std::cout << csv.str();
+    std::cout << csv;
   } else {
-    io::write_text_atomically(o.out, csv.str());
+    io::write_text_atomically(o.out, csv);
     std::cout << "wrote " << pts.size() << " points (" << contact::to_string(s.model) << ") to " << o.out << "\n";
   }
 }
@@ -63,36 +50,8 @@ struct CollideOptions {
 void run_collide(const CollideOptions& o) {
   const twobody::PairSetup s = resolve(o.pair);
   const twobody::CollisionResult r = twobody::collide(s, o.speed);
-  json j;
-  j["setup"] = to_json(s);
-  j["impact_speed"] = r.impact_speed;
-  j["outcome"] = r.outcome;
-  j["stuck"] = r.stuck;
-  j["rebound_speed"] = r.rebound_speed;
-  j["restitution"] = r.restitution;
-  j["contact_duration"] = r.contact_duration;
-  j["peak_overlap"] = r.peak_overlap;
-  j["peak_overlap_over_delta_c"] = r.peak_overlap_over_delta_c;
-  j["peak_force"] = r.peak_force;
-  j["energy_ratio"] = r.energy_ratio;
-  j["sticking_speed_undamped"] = r.sticking_speed_undamped;
-  j["time_step"] = r.time_step;
-  j["steps"] = r.steps;
-  emit_json(j, o.out, o.json);
-  if (!o.json) {
-    std::printf("impact speed      %.6g m/s (%s, %s)\n", r.impact_speed, contact::to_string(s.model),
-                s.plane ? "sphere-plane" : "sphere-sphere");
-    std::printf("outcome           %s%s\n", r.outcome.c_str(), r.stuck ? " (stuck)" : "");
-    std::printf("rebound speed     %.6g m/s\n", r.rebound_speed);
-    std::printf("restitution       %.6g\n", r.restitution);
-    std::printf("contact duration  %.6g s\n", r.contact_duration);
-    std::printf("peak overlap      %.6g m", r.peak_overlap);
-    if (r.peak_overlap_over_delta_c > 0.0) std::printf(" (%.4g delta_C)", r.peak_overlap_over_delta_c);
-    std::printf("\npeak force        %.6g N\n", r.peak_force);
-    if (r.sticking_speed_undamped > 0.0)
-      std::printf("undamped sticking speed sqrt(2W/m*) = %.6g m/s\n", r.sticking_speed_undamped);
-    std::printf("time step         %.4g s, %ld steps\n", r.time_step, r.steps);
-  }
+  emit_json(twobody::collision_json(s, r), o.out, o.json);
+  if (!o.json) std::cout << twobody::collision_text(s, r);
 }
 
 struct PulloffOptions {
@@ -108,36 +67,9 @@ struct PulloffOptions {
 void run_pulloff(const PulloffOptions& o) {
   const twobody::PairSetup s = resolve(o.pair);
   const twobody::PulloffResult r = twobody::pulloff(s, o.speed, o.max_overlap, o.resolution, !o.curve.empty());
-  const contact::PairConstants pc = twobody::pair_constants(s);
-  json j;
-  j["setup"] = to_json(s);
-  j["separation_speed"] = r.speed;
-  j["critical_force"] = pc.F_C;
-  j["critical_overlap"] = pc.delta_C;
-  j["peak_tension"] = r.peak_tension;
-  j["peak_tension_over_fc"] = r.peak_tension_over_fc;
-  j["break_overlap"] = r.break_overlap;
-  j["break_overlap_over_delta_c"] = r.break_overlap_over_delta_c;
-  j["snap_in_force_over_fc"] = r.snap_in_force_over_fc;
-  j["damping_force_over_fc"] = r.damping_force_over_fc;
-  j["steps"] = r.steps;
-  if (!o.curve.empty()) {
-    std::ostringstream csv;
-    csv.precision(12);
-    csv << "branch,delta_m,force_n,contact_radius_m,in_contact,delta_over_delta_c,force_over_fc\n";
-    for (const auto& p : r.curve)
-      csv << p.branch << ',' << p.delta << ',' << p.force << ',' << p.contact_radius << ',' << (p.in_contact ? 1 : 0)
-          << ',' << p.delta / pc.delta_C << ',' << p.force / pc.F_C << "\n";
-    io::write_text_atomically(o.curve, csv.str());
-  }
-  emit_json(j, o.out, o.json);
-  if (!o.json) {
-    std::printf("F_C = 1.5*pi*w*R       %.6g N,  delta_C %.6g m\n", pc.F_C, pc.delta_C);
-    std::printf("peak tension / F_C     %.6f\n", r.peak_tension_over_fc);
-    std::printf("break overlap / delta_C %.6f\n", r.break_overlap_over_delta_c);
-    std::printf("snap-in force / F_C    %.6f\n", r.snap_in_force_over_fc);
-    std::printf("dashpot share / F_C    %.3g (separation speed %.3g m/s)\n", r.damping_force_over_fc, r.speed);
-  }
+  if (!o.curve.empty()) io::write_text_atomically(o.curve, twobody::pulloff_curve_csv(s, r));
+  emit_json(twobody::pulloff_json(s, r), o.out, o.json);
+  if (!o.json) std::cout << twobody::pulloff_text(s, r);
 }
 
 struct ThresholdOptions {
@@ -151,18 +83,8 @@ struct ThresholdOptions {
 void run_threshold(const ThresholdOptions& o) {
   const twobody::PairSetup s = resolve(o.pair);
   const auto r = twobody::threshold(s, twobody::parse_threshold_mode("mode", o.mode), o.fraction);
-  json j;
-  j["setup"] = to_json(s);
-  j["mode"] = r.mode;
-  j["fraction"] = o.fraction;
-  j["limit"] = r.limit;
-  j["applied"] = r.applied;
-  j["held"] = r.held;
-  j["final_rate"] = r.final_rate;
-  emit_json(j, o.out, o.json);
-  if (!o.json)
-    std::printf("%s: limit %.6g, applied %.6g (%.3g x limit): %s\n", r.mode.c_str(), r.limit, r.applied,
-                r.applied / r.limit, r.held ? "held" : "slipped");
+  emit_json(twobody::threshold_json(s, r, o.fraction), o.out, o.json);
+  if (!o.json) std::cout << twobody::threshold_text(r);
 }
 
 void add_json_out(CLI::App* c, bool& as_json, std::string& out) {

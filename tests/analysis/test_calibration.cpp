@@ -151,3 +151,27 @@ TEST_CASE("aggregate: seed means and sample standard deviations per (label, E, e
   CHECK(p[1].phi_sd == 0.0);
   CHECK(p[2].label == "c");
 }
+
+TEST_CASE("the calibration record gives the sweep's range in pascals and flags a calibration on its boundary",
+          "[calibration]") {
+  const Surrogate s = fit(grid(0.0, 1));
+  Target inside;
+  inside.volume_fraction = evaluate(true_phi, 8.3, 0.42);
+  inside.coordination = evaluate(true_Z, 8.3, 0.42);
+  Target outside;  // below every value of the truth over the box
+  outside.volume_fraction = 0.0;
+  outside.coordination = 0.0;
+  const Result in = calibrate(s, inside), out = calibrate(s, outside);
+  const auto j = calibration_json("sweep.csv", "a", inside, s, in);
+  CHECK_THAT(j["surrogate"]["youngs_modulus_range"][0].get<double>(), WithinRel(1e7, 1e-12));  // u = log10(E/Pa)
+  CHECK_THAT(j["surrogate"]["youngs_modulus_range"][1].get<double>(), WithinRel(1e10, 1e-12));
+  CHECK(j["surrogate"]["runs"] == 32);
+  CHECK(j["target"]["volume_fraction_scale"] == inside.phi_scale);
+  CHECK_THAT(j["calibrated"]["restitution"].get<double>(), WithinAbs(0.42, 1e-4));
+  CHECK(j["calibrated"]["on_boundary"] == false);
+  CHECK(calibration_json("sweep.csv", "a", outside, s, out)["calibrated"]["on_boundary"] == true);
+  using Catch::Matchers::Contains;
+  CHECK_THAT(calibration_text("sweep.csv", outside, s, out), Contains("on the sweep's boundary"));
+  CHECK_THAT(calibration_text("sweep.csv", inside, s, in), !Contains("on the sweep's boundary"));
+  CHECK_THAT(calibration_text("sweep.csv", inside, s, in), Contains("32 runs, 16 distinct (E, e)"));
+}

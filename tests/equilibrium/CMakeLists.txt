@@ -2,6 +2,7 @@ adem_test(test_equilibrium unit adem_equilibrium SOURCES
   test_balance.cpp
   test_solver.cpp
   test_tally.cpp
+  test_report.cpp
 )
 adem_test(test_equilibrium_dem validation adem_equilibrium SOURCES
   test_dem.cpp

@@ -3,6 +3,7 @@ adem_test(test_twobody validation adem_dem SOURCES
   test_pulloff.cpp
   test_threshold.cpp
   test_bed.cpp
+  test_report.cpp
 )
 
 # Fault injection: the collision tests built on a force pass with the reaction on j halved
