@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <random>
+#include <set>
+#include <string>
 
 #include "analysis/forces.hpp"
 #include "analysis/paper.hpp"
@@ -12,6 +14,7 @@
 #include "equilibrium/dynamics.hpp"
 #include "equilibrium/solver.hpp"
 #include "validation/packing_cases.hpp"
+#include "workflow/costs.hpp"
 
 namespace adem::validation {
 
@@ -187,25 +190,46 @@ std::vector<Check> statistics(bool quick) {
   return c;
 }
 
+// A case without depositions, as the table's run.
+std::function<std::vector<Check>(bool, const Deposited&)> no_depositions(std::vector<Check> (*run)(bool)) {
+  return [run](bool quick, const Deposited&) { return run(quick); };
+}
+
 }  // namespace
+
+std::vector<scene::SceneConfig> distinct_scenes(const std::vector<scene::SceneConfig>& scenes) {
+  std::vector<scene::SceneConfig> out;
+  std::set<std::string> seen;
+  for (const auto& cfg : scenes)
+    if (seen.insert(workflow::case_key(cfg)).second) out.push_back(cfg);
+  return out;
+}
 
 const std::vector<Case>& cases() {
   static const std::vector<Case> all = {
-      {"jkr-relations", "JKR analytic points, a(delta) round trip, Hertz limit", true, jkr_relations},
-      {"pulloff", "displacement-controlled pull-off in the two-body DEM", true, pulloff},
-      {"collisions", "restitution vs speed, energy conservation, undamped sticking speed", true, collisions},
-      {"thresholds", "sliding, rolling, twisting limits in controlled two-particle tests", true, thresholds},
-      {"equilibrium-closed-forms", "NLopt equilibrium solver vs the closed-form lines", true, equilibrium_closed_forms},
-      {"equilibrium-dem", "two-particle DEM on both sides of the sliding and rolling lines", true, equilibrium_dem},
-      {"regimes", "depositions at Ad = 100, 4.8, 0.1, 1e-3 land in the paper's regime ranges", false, regimes},
-      {"equal-ad", "Ad = 4.8 from three (r_p, U0, w): equal phi within the seed spread", false, equal_ad},
+      {"jkr-relations", "JKR analytic points, a(delta) round trip, Hertz limit", true, no_depositions(jkr_relations)},
+      {"pulloff", "displacement-controlled pull-off in the two-body DEM", true, no_depositions(pulloff)},
+      {"collisions", "restitution vs speed, energy conservation, undamped sticking speed", true,
+       no_depositions(collisions)},
+      {"thresholds", "sliding, rolling, twisting limits in controlled two-particle tests", true,
+       no_depositions(thresholds)},
+      {"equilibrium-closed-forms", "NLopt equilibrium solver vs the closed-form lines", true,
+       no_depositions(equilibrium_closed_forms)},
+      {"equilibrium-dem", "two-particle DEM on both sides of the sliding and rolling lines", true,
+       no_depositions(equilibrium_dem)},
+      {"regimes", "depositions at Ad = 100, 4.8, 0.1, 1e-3 land in the paper's regime ranges", false, regimes,
+       regimes_scenes},
+      {"equal-ad", "Ad = 4.8 from three (r_p, U0, w): equal phi within the seed spread", false, equal_ad,
+       equal_ad_scenes},
       {"equal-ad-elastic", "Ad = 4.8 and w/(E R) = 6e-5 from three (r_p, U0, w, E): equal phi within the seed spread",
-       false, equal_ad_elastic},
+       false, equal_ad_elastic, equal_ad_elastic_scenes},
       {"equal-ad-similar",
        "Ad = 0.96 at r_p 10 and 50 um with w/(E R), the weight number and gH/U0^2 equal: equal phi within the seed spread",
-       false, equal_ad_similar},
-      {"paper-tables", "Table 1 (L-sensitivity) and Table 3 (cases a-g) against the paper", false, paper_tables},
-      {"statistics", "force-tail fits recover theta, beta of a synthetic f^theta e^(-beta f)", true, statistics},
+       false, equal_ad_similar, equal_ad_similar_scenes},
+      {"paper-tables", "Table 1 (L-sensitivity) and Table 3 (cases a-g) against the paper", false, paper_tables,
+       paper_tables_scenes},
+      {"statistics", "force-tail fits recover theta, beta of a synthetic f^theta e^(-beta f)", true,
+       no_depositions(statistics)},
   };
   return all;
 }

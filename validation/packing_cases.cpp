@@ -8,8 +8,10 @@
 // parameters, reported as such, and the tolerances are not widened to hide it.
 #include "validation/packing_cases.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <future>
+#include <mutex>
 #include <string>
 
 #include "analysis/paper.hpp"
@@ -18,6 +20,7 @@
 #include "analysis/structure.hpp"
 #include "dem/common/check.hpp"
 #include "dem/scene/deposition.hpp"
+#include "workflow/costs.hpp"
 #include "workflow/sweep.hpp"
 
 namespace adem::validation {
@@ -44,7 +47,9 @@ double velocity_for(double ad, double radius, double omega, double density) {
   return scene::velocity_for_adhesion(ad, omega, density, radius);
 }
 
-Result deposit(const Run& r) {
+// The resolved scene of a run, in the figures' protocol (workflow/sweep.hpp): a stream below Ad = 0.3, the
+// adaptive step below 0.01 — the same scene, and so the same cost record, as the figure plans' case of it.
+scene::SceneConfig scene_of(const Run& r) {
   scene::SceneConfig cfg;
   cfg.particle.radius = r.radius;
   cfg.deposition.velocity = r.velocity;
@@ -54,10 +59,22 @@ Result deposit(const Run& r) {
   cfg.run.seed = r.seed;
   if (r.youngs_modulus > 0.0) cfg.material.youngs_modulus = r.youngs_modulus;
   if (r.gravity > 0.0) cfg.deposition.gravity = r.gravity;
-  // The figures' protocol and reading (workflow/sweep.hpp, analysis/profile.hpp): a stream below Ad = 0.3, the
-  // adaptive step below 0.01, and φ, Z of the slab under the mean surface height.
   workflow::apply_paper_protocol(cfg);
   scene::resolve(cfg);
+  return cfg;
+}
+
+// The resolved scenes of a list of runs (what a case will deposit, for its estimate).
+std::vector<scene::SceneConfig> scenes_of(const std::vector<Run>& runs) {
+  std::vector<scene::SceneConfig> out;
+  for (const auto& r : runs) out.push_back(scene_of(r));
+  return out;
+}
+
+// One deposition, analysed in the figures' reading: φ, Z of the slab under the mean surface height
+// (analysis/profile.hpp). Its wall time goes to `done` (docs/validation.md, "Estimates").
+Result deposit(const scene::SceneConfig& cfg, const Deposited& done) {
+  const auto t0 = std::chrono::steady_clock::now();
   scene::Deposition dep(cfg);
   Result out;
   out.converged = dep.run();
@@ -69,16 +86,31 @@ Result deposit(const Run& r) {
   out.phi = reading.available ? reading.phi : analysis::slab_volume_fraction(p);
   out.z = reading.available ? reading.coordination : co.mean;
   out.ad = scene::adhesion_parameter(cfg);
+  if (done) done(cfg, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return out;
 }
 
-// Two runs at a time (the machine's cores), results in the order of the runs.
-std::vector<Result> deposit_all(const std::vector<Run>& runs) {
-  std::vector<Result> out(runs.size());
-  for (std::size_t k = 0; k < runs.size(); k += 2) {
-    auto first = std::async(std::launch::async, deposit, runs[k]);
-    if (k + 1 < runs.size()) out[k + 1] = deposit(runs[k + 1]);
-    out[k] = first.get();
+// Two runs at a time (the machine's cores), results in the order of the runs; `done` is called from one thread
+// at a time. A scene listed twice (Table 3 a-c are Table 1's L = 20 r_p rows) is deposited once: the engine is
+// deterministic, so its second run would repeat the first to the bit.
+std::vector<Result> deposit_all(const std::vector<Run>& runs, const Deposited& done) {
+  std::mutex m;
+  const Deposited one_at_a_time = [&](const scene::SceneConfig& cfg, double wall_s) {
+    const std::lock_guard<std::mutex> lock(m);
+    if (done) done(cfg, wall_s);
+  };
+  const std::vector<scene::SceneConfig> unique = distinct_scenes(scenes_of(runs));
+  std::vector<Result> res(unique.size());
+  for (std::size_t k = 0; k < unique.size(); k += 2) {
+    auto first = std::async(std::launch::async, [&, k] { return deposit(unique[k], one_at_a_time); });
+    if (k + 1 < unique.size()) res[k + 1] = deposit(unique[k + 1], one_at_a_time);
+    res[k] = first.get();
+  }
+  std::vector<Result> out;
+  for (const auto& r : runs) {
+    const std::string key = workflow::case_key(scene_of(r));
+    for (std::size_t k = 0; k < unique.size(); ++k)
+      if (workflow::case_key(unique[k]) == key) out.push_back(res[k]);
   }
   return out;
 }
@@ -94,15 +126,23 @@ constexpr double density = 2500.0;
 
 // Depositions at Ad ≈ 100, 4.8, 0.1 and 1e-3 (one per regime of the paper's abstract: asymptotic > 20,
 // adhesion 1–20, RLP 0.01–1, RCP < 0.01) must land in the φ and Z ranges the paper reports for the regime.
-std::vector<Check> regimes(bool quick) {
+namespace {
+std::vector<Run> regimes_runs(bool quick) {
   const std::int64_t n = quick ? 300 : 1000;
-  const std::vector<Run> runs = {
+  return {
       {"asymptotic", 1e-6, velocity_for(100.0, 1e-6, 0.03, density), 0.03, n},
       {"adhesion", 10e-6, 0.5, 0.03, n},
       {"RLP", 50e-6, velocity_for(0.1, 50e-6, 0.03, density), 0.03, n},
       {"RCP", 50e-6, velocity_for(1e-3, 50e-6, 1e-3, density), 1e-3, n},
   };
-  const auto res = deposit_all(runs);
+}
+}  // namespace
+
+std::vector<scene::SceneConfig> regimes_scenes(bool quick) { return scenes_of(regimes_runs(quick)); }
+
+std::vector<Check> regimes(bool quick, const Deposited& done) {
+  const std::vector<Run> runs = regimes_runs(quick);
+  const auto res = deposit_all(runs, done);
   std::vector<Check> c;
   const std::string why_asym = "paper: phi 0.128 (Ad > 100) to 0.155 (Ad = 48), Z 2.09 to 2.24; band +-0.005 / 0.05";
   c.push_back(in_range("asymptotic Ad = 100: phi", 0.123, 0.160, res[0].phi, why_asym));
@@ -131,16 +171,21 @@ struct Combo {
   double g = 0.0;
 };
 
-// φ of each combination (mean of seeds 1 and 2) must agree with the grand mean within 3 × the seed spread of a
-// 2-seed mean (pooled over the combinations), and at least 0.005.
-std::vector<Check> collapse_at_ad(bool quick, double ad, const std::vector<Combo>& combos) {
+// Seeds 1 and 2 of every combination at the given Ad.
+std::vector<Run> collapse_runs(bool quick, double ad, const std::vector<Combo>& combos) {
   const std::int64_t n = quick ? 300 : 1000;
-  const std::int64_t seeds[] = {1, 2};
   std::vector<Run> runs;
   for (const auto& k : combos)
-    for (auto s : seeds)
+    for (std::int64_t s : {1, 2})
       runs.push_back({"", k.r, velocity_for(ad, k.r, k.omega, density), k.omega, n, 0.0, s, k.E, k.g});
-  const auto res = deposit_all(runs);
+  return runs;
+}
+
+// φ of each combination (mean of seeds 1 and 2) must agree with the grand mean within 3 × the seed spread of a
+// 2-seed mean (pooled over the combinations), and at least 0.005.
+std::vector<Check> collapse_at_ad(bool quick, double ad, const std::vector<Combo>& combos, const Deposited& done) {
+  const std::vector<Run> runs = collapse_runs(quick, ad, combos);
+  const auto res = deposit_all(runs, done);
   // Per combination: mean of the seeds; the seed spread: pooled standard deviation of the seeds about their mean.
   std::vector<double> mean;
   double ss = 0.0;
@@ -168,83 +213,112 @@ std::vector<Check> collapse_at_ad(bool quick, double ad, const std::vector<Combo
   return c;
 }
 
-}  // namespace
-
 // The same Ad = 4.8 from three (r_p, U0, ω) at the default E: φ must agree within the seed-to-seed spread
 // (paper §3.1: φ is a function of Ad alone in the adhesion regime). Measured: it does not (docs/validation.md).
-std::vector<Check> equal_ad(bool quick) {
-  return collapse_at_ad(quick, 4.8, {{10e-6, 0.03, 0.0, "r_p 10 um, w 30 mJ/m2"},
-                                {1e-6, 0.03, 0.0, "r_p 1 um, w 30 mJ/m2"},
-                                {5e-6, 0.015, 0.0, "r_p 5 um, w 15 mJ/m2"}});
-}
+constexpr double equal_ad_value = 4.8;
+const std::vector<Combo> equal_ad_combos = {{10e-6, 0.03, 0.0, "r_p 10 um, w 30 mJ/m2"},
+                                            {1e-6, 0.03, 0.0, "r_p 1 um, w 30 mJ/m2"},
+                                            {5e-6, 0.015, 0.0, "r_p 5 um, w 15 mJ/m2"}};
 
 // The same Ad = 4.8 and the same ω/(E·R), the second group of the JKR impact: the hysteresis a capture dissipates,
 // W ∝ F_C·δ_C ∝ ω^(5/3) R^(4/3) E^(-2/3), over the impact energy ∝ ω R²/Ad is ∝ Ad·(ω/(E R))^(2/3). With both
 // groups fixed, φ must agree within the seed spread; (1 µm, 30 mJ/m²) needs E = 1e9 Pa to match the 10 µm and
 // 5 µm combinations at 1e8 Pa (ω/(E R) = 6e-5 for all three).
-std::vector<Check> equal_ad_elastic(bool quick) {
-  return collapse_at_ad(quick, 4.8, {{10e-6, 0.03, 1e8, "r_p 10 um, w 30 mJ/m2, E 1e8 Pa"},
-                                {1e-6, 0.03, 1e9, "r_p 1 um, w 30 mJ/m2, E 1e9 Pa"},
-                                {5e-6, 0.015, 1e8, "r_p 5 um, w 15 mJ/m2, E 1e8 Pa"}});
-}
+const std::vector<Combo> equal_ad_elastic_combos = {{10e-6, 0.03, 1e8, "r_p 10 um, w 30 mJ/m2, E 1e8 Pa"},
+                                                    {1e-6, 0.03, 1e9, "r_p 1 um, w 30 mJ/m2, E 1e9 Pa"},
+                                                    {5e-6, 0.015, 1e8, "r_p 5 um, w 15 mJ/m2, E 1e8 Pa"}};
 
 // Ad = 0.96 (Table 3 e) at r_p = 10 and 50 µm with every dimensionless group of the scene equal: Ad, ω/(E R) (E/5
 // at 50 µm), the weight number B = (8/9) ρ g r_p²/(ω θ_crit), the weight torque over the rolling yield, and the
 // fall's g H / U0² (both by g/25). At the default E and g the 50 µm packing is 0.03 denser (docs/deposition.md,
 // "Gravity and the 50 µm packings"); fully similar, the two must agree within the seed spread.
-std::vector<Check> equal_ad_similar(bool quick) {
-  return collapse_at_ad(quick, 0.96, {{10e-6, 0.03, 1e8, "r_p 10 um, E 1e8 Pa, g 9.81 m/s2"},
-                                      {50e-6, 0.03, 2e7, "r_p 50 um, E 2e7 Pa, g 0.3924 m/s2", 9.81 / 25.0}});
+constexpr double equal_ad_similar_value = 0.96;
+const std::vector<Combo> equal_ad_similar_combos = {
+    {10e-6, 0.03, 1e8, "r_p 10 um, E 1e8 Pa, g 9.81 m/s2"},
+    {50e-6, 0.03, 2e7, "r_p 50 um, E 2e7 Pa, g 0.3924 m/s2", 9.81 / 25.0}};
+
+}  // namespace
+
+std::vector<Check> equal_ad(bool quick, const Deposited& done) {
+  return collapse_at_ad(quick, equal_ad_value, equal_ad_combos, done);
 }
+std::vector<scene::SceneConfig> equal_ad_scenes(bool quick) {
+  return scenes_of(collapse_runs(quick, equal_ad_value, equal_ad_combos));
+}
+std::vector<Check> equal_ad_elastic(bool quick, const Deposited& done) {
+  return collapse_at_ad(quick, equal_ad_value, equal_ad_elastic_combos, done);
+}
+std::vector<scene::SceneConfig> equal_ad_elastic_scenes(bool quick) {
+  return scenes_of(collapse_runs(quick, equal_ad_value, equal_ad_elastic_combos));
+}
+std::vector<Check> equal_ad_similar(bool quick, const Deposited& done) {
+  return collapse_at_ad(quick, equal_ad_similar_value, equal_ad_similar_combos, done);
+}
+std::vector<scene::SceneConfig> equal_ad_similar_scenes(bool quick) {
+  return scenes_of(collapse_runs(quick, equal_ad_similar_value, equal_ad_similar_combos));
+}
+
+namespace {
+
+// Table 1: r_p = 1, 5, 10 µm at U0 = 0.5 m/s, ω = 30 mJ/m², each at L = 20 r_p (N) and 40 r_p (4 N).
+std::vector<Run> table1_runs(bool quick) {
+  const std::int64_t n = quick ? 250 : 1000;
+  std::vector<Run> runs;
+  for (double r : {1e-6, 5e-6, 10e-6}) {
+    runs.push_back({"L20", r, 0.5, 0.03, n, 20.0 * r});
+    runs.push_back({"L40", r, 0.5, 0.03, 4 * n, 40.0 * r});
+  }
+  return runs;
+}
+
+// Table 3: our scene of each case (r_p, ω; U0 from the paper's Ad), in the order of analysis::paper::table3.
+std::vector<Run> table3_runs(bool quick) {
+  const std::int64_t n = quick ? 250 : 1000;
+  struct Scene {
+    double r, omega;
+  };
+  const Scene scenes[] = {{1e-6, 0.03}, {5e-6, 0.03}, {10e-6, 0.03}, {5e-6, 0.03}, {50e-6, 0.03}, {50e-6, 1e-3}, {50e-6, 1e-3}};
+  std::vector<Run> runs;
+  for (std::size_t k = 0; k < analysis::paper::table3.size(); ++k) {
+    const auto& p = analysis::paper::table3[k];
+    runs.push_back({p.label, scenes[k].r, velocity_for(p.ad, scenes[k].r, scenes[k].omega, density), scenes[k].omega, n});
+  }
+  return runs;
+}
+
+}  // namespace
+
+std::vector<Run> paper_tables_runs(bool quick) {
+  std::vector<Run> runs = table1_runs(quick);
+  for (auto& r : table3_runs(quick)) runs.push_back(r);
+  return runs;
+}
+
+std::vector<scene::SceneConfig> paper_tables_scenes(bool quick) { return scenes_of(paper_tables_runs(quick)); }
 
 // Table 1 (the box is large enough: φ at L = 40 r_p equals φ at 20 r_p) and Table 3 (φ, Z of cases a–g
 // against the paper).
-std::vector<Check> paper_tables(bool quick) {
-  const std::int64_t n = quick ? 250 : 1000;
+std::vector<Check> paper_tables(bool quick, const Deposited& done) {
+  const auto all = deposit_all(paper_tables_runs(quick), done);
+  const std::size_t n1 = table1_runs(quick).size();
   std::vector<Check> c;
-  {
-    std::vector<Run> runs;
-    for (double r : {1e-6, 5e-6, 10e-6}) {
-      runs.push_back({"L20", r, 0.5, 0.03, n, 20.0 * r});
-      runs.push_back({"L40", r, 0.5, 0.03, 4 * n, 40.0 * r});
-    }
-    const auto res = deposit_all(runs);
-    const auto& t1 = analysis::paper::table1;  // in the order of the runs: r_p 1, 5, 10 um, each at L 20 then 40
-    const char* rows[] = {"r_p 1 um", "r_p 5 um", "r_p 10 um"};
-    for (std::size_t k = 0; k < 3; ++k) {
-      c.push_back(absolute(std::string("Table 1 ") + rows[k] + ": phi(L 40) - phi(L 20)", 0.0,
-                           res[2 * k + 1].phi - res[2 * k].phi, 0.02,
-                           "paper's difference <= 0.005; one seed each, seed sd ~0.01"));
-      for (std::size_t l = 0; l < 2; ++l) {
-        const std::string row = std::string("Table 1 ") + rows[k] + (l ? ", L 40" : ", L 20");
-        c.push_back(absolute(row + ": phi", t1[2 * k + l].volume_fraction, res[2 * k + l].phi, 0.03, "paper value +- 0.03"));
-        c.push_back(absolute(row + ": Z", t1[2 * k + l].coordination, res[2 * k + l].z, 0.2, "paper value +- 0.2"));
-      }
+  const auto& t1 = analysis::paper::table1;  // in the order of the runs: r_p 1, 5, 10 um, each at L 20 then 40
+  const char* rows[] = {"r_p 1 um", "r_p 5 um", "r_p 10 um"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    c.push_back(absolute(std::string("Table 1 ") + rows[k] + ": phi(L 40) - phi(L 20)", 0.0,
+                         all[2 * k + 1].phi - all[2 * k].phi, 0.02,
+                         "paper's difference <= 0.005; one seed each, seed sd ~0.01"));
+    for (std::size_t l = 0; l < 2; ++l) {
+      const std::string row = std::string("Table 1 ") + rows[k] + (l ? ", L 40" : ", L 20");
+      c.push_back(absolute(row + ": phi", t1[2 * k + l].volume_fraction, all[2 * k + l].phi, 0.03, "paper value +- 0.03"));
+      c.push_back(absolute(row + ": Z", t1[2 * k + l].coordination, all[2 * k + l].z, 0.2, "paper value +- 0.2"));
     }
   }
-  {
-    // Our scene of each case (r_p, ω; U0 from the paper's Ad), with the paper's values (analysis/paper.hpp).
-    struct Row {
-      const char* label;
-      double ad, r, omega, phi, z;
-    };
-    struct Scene {
-      double r, omega;
-    };
-    const Scene scenes[] = {{1e-6, 0.03}, {5e-6, 0.03}, {10e-6, 0.03}, {5e-6, 0.03}, {50e-6, 0.03}, {50e-6, 1e-3}, {50e-6, 1e-3}};
-    std::vector<Row> rows;
-    for (std::size_t k = 0; k < analysis::paper::table3.size(); ++k) {
-      const auto& p = analysis::paper::table3[k];
-      rows.push_back({p.label, p.ad, scenes[k].r, scenes[k].omega, p.volume_fraction, p.coordination});
-    }
-    std::vector<Run> runs;
-    for (const auto& r : rows) runs.push_back({r.label, r.r, velocity_for(r.ad, r.r, r.omega, density), r.omega, n});
-    const auto res = deposit_all(runs);
-    for (std::size_t k = 0; k < std::size(rows); ++k) {
-      const std::string row = std::string("Table 3 case ") + rows[k].label;
-      c.push_back(absolute(row + ": phi", rows[k].phi, res[k].phi, 0.03, "paper value +- 0.03"));
-      c.push_back(absolute(row + ": Z", rows[k].z, res[k].z, 0.2, "paper value +- 0.2"));
-    }
+  const auto& t3 = analysis::paper::table3;  // the paper's values (analysis/paper.hpp), in the order of the runs
+  for (std::size_t k = 0; k < t3.size(); ++k) {
+    const std::string row = std::string("Table 3 case ") + t3[k].label;
+    c.push_back(absolute(row + ": phi", t3[k].volume_fraction, all[n1 + k].phi, 0.03, "paper value +- 0.03"));
+    c.push_back(absolute(row + ": Z", t3[k].coordination, all[n1 + k].z, 0.2, "paper value +- 0.2"));
   }
   return c;
 }

@@ -17,30 +17,93 @@ bool CaseResult::pass() const {
   return !checks.empty();
 }
 
-std::vector<CaseResult> run(bool quick, const std::string& only, const Progress& progress) {
-  std::vector<CaseResult> out;
+std::vector<const Case*> select(bool quick, const std::string& only) {
   std::vector<const Case*> chosen;
   for (const auto& c : cases()) {
     if (!only.empty() && c.name != only) continue;
     if (only.empty() && quick && !c.quick) continue;
     chosen.push_back(&c);
   }
-  const bool found = only.empty() || !chosen.empty();
-  for (std::size_t k = 0; k < chosen.size(); ++k) {
-    const Case& c = *chosen[k];
-    if (progress) progress(c.name, nullptr, k + 1, chosen.size());
-    const auto t0 = std::chrono::steady_clock::now();
-    CaseResult r{c.name, c.description, c.run(quick), 0.0};
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (progress) progress(c.name, &r, k + 1, chosen.size());
-    out.push_back(std::move(r));
-  }
-  if (!found) {
+  if (!only.empty() && chosen.empty()) {
     std::string names;
     for (const auto& c : cases()) names += (names.empty() ? "" : ", ") + c.name;
     throw InputError("case", "unknown case '" + only + "' (one of " + names + ")");
   }
+  return chosen;
+}
+
+std::vector<CaseResult> run(bool quick, const std::string& only, const Progress& progress, const Deposited& deposited) {
+  const std::vector<const Case*> chosen = select(quick, only);
+  std::vector<CaseResult> out;
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    const Case& c = *chosen[k];
+    if (progress) progress(c.name, nullptr, k + 1, chosen.size());
+    CaseResult r{c.name, c.description, {}, 0.0, {}};
+    const Deposited collect = [&](const scene::SceneConfig& cfg, double wall_s) {
+      r.depositions.push_back({workflow::case_key(cfg), wall_s});
+      if (deposited) deposited(cfg, wall_s);
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    r.checks = c.run(quick, collect);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (progress) progress(c.name, &r, k + 1, chosen.size());
+    out.push_back(std::move(r));
+  }
   return out;
+}
+
+RunEstimate estimate(const std::vector<const Case*>& chosen, bool quick, const workflow::CostRecord& record) {
+  RunEstimate e;
+  for (const Case* c : chosen) {
+    const auto scenes = distinct_scenes(c->scenes(quick));
+    if (scenes.empty()) continue;
+    CaseEstimate ce{c, scenes.size(), 0, 0.0};
+    std::vector<double> cost;
+    for (const auto& cfg : scenes) {
+      const auto it = record.cases.find(workflow::case_key(cfg));
+      cost.push_back(it == record.cases.end() ? 0.0 : it->second.wall_time_s);
+      if (it != record.cases.end()) ++ce.recorded;
+    }
+    for (std::size_t k = 0; k < cost.size(); k += 2)  // two at a time, as the packing cases run them
+      ce.wall_s += k + 1 < cost.size() ? std::max(cost[k], cost[k + 1]) : cost[k];
+    e.depositions += ce.depositions;
+    e.recorded += ce.recorded;
+    e.wall_s += ce.wall_s;
+    e.cases.push_back(ce);
+  }
+  return e;
+}
+
+bool worth_saying(const RunEstimate& e) {
+  return e.wall_s > workflow::estimate_worth_saying_s || e.recorded < e.depositions;
+}
+
+std::string describe(const RunEstimate& e) {
+  std::vector<CaseEstimate> longest = e.cases;
+  std::stable_sort(longest.begin(), longest.end(),
+                   [](const CaseEstimate& a, const CaseEstimate& b) { return a.wall_s > b.wall_s; });
+  std::string s = "estimate from recorded costs: " + workflow::duration_text(e.wall_s) + " (" +
+                  std::to_string(e.recorded) + " of " + std::to_string(e.depositions) + " depositions recorded";
+  if (!longest.empty() && longest.front().wall_s > 0.0) {
+    s += "; the longest";
+    for (std::size_t k = 0; k < longest.size() && k < 3 && longest[k].wall_s > 0.0; ++k)
+      s += std::string(k ? ", " : " ") + longest[k].c->name + " (" + workflow::duration_text(longest[k].wall_s) + ")";
+  }
+  s += ")";
+  if (e.recorded < e.depositions)
+    s += "; " + std::to_string(e.depositions - e.recorded) + " depositions without a recorded cost, not counted";
+  return s;
+}
+
+void record_costs(const std::vector<CaseResult>& results, const std::filesystem::path& file) {
+  workflow::CostRecord r = workflow::read_costs(file);
+  std::size_t added = 0;
+  for (const auto& cr : results)
+    for (const auto& d : cr.depositions) {
+      r.cases[d.key] = {d.wall_time_s, "validate", cr.name, ""};
+      ++added;
+    }
+  if (added > 0) workflow::write_costs(r, file);
 }
 
 namespace {

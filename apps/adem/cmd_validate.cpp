@@ -1,11 +1,14 @@
-// adem validate: the named validation cases (validation/cases.cpp): a table on stdout, JSON + Markdown in --out,
-// a non-zero exit when any check fails.
+// adem validate: the named validation cases (validation/cases.cpp): a table on stdout, JSON + Markdown (and the
+// depositions' costs) in --out, a non-zero exit when any check fails; before a long run, its estimate.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
+#include "dem/scene/config.hpp"
 #include "validation/runner.hpp"
 
 namespace adem::cli {
@@ -17,6 +20,8 @@ struct ValidateOptions {
   std::string only;
   std::string out;
   bool list = false;
+  std::string costs = (std::filesystem::path(default_plans_dir()) / "costs.json").string();
+  std::string record_costs;
 };
 
 void run_validate(const ValidateOptions& o) {
@@ -25,19 +30,35 @@ void run_validate(const ValidateOptions& o) {
       std::printf("%-26s %s%s\n", c.name.c_str(), c.description.c_str(), c.quick ? "" : " (full only)");
     return;
   }
-  // Without --quick, a line on stderr as each case starts and ends: the deposition cases take minutes each (the
-  // quick set, a fraction of a second in all, prints only its table).
-  const auto progress = [](const std::string& name, const validation::CaseResult* r, std::size_t k, std::size_t n) {
+  const auto chosen = validation::select(o.quick, o.only);
+  // Every cost record is read before anything runs: a file that is not one is an error line, not a late surprise.
+  const workflow::CostRecord known = workflow::read_costs(o.costs);
+  if (!o.record_costs.empty()) workflow::read_costs(o.record_costs);
+  if (!o.out.empty()) workflow::read_costs(std::filesystem::path(o.out) / "costs.json");
+  const validation::RunEstimate e = validation::estimate(chosen, o.quick, known);
+  if (validation::worth_saying(e)) std::fprintf(stderr, "%s\n", validation::describe(e).c_str());
+
+  // Without --quick, a line on stderr as each case starts and ends and as each deposition ends (the deposition
+  // cases take minutes each); the costs of a finished case are recorded at once, so an interrupted run keeps them.
+  const auto progress = [&o](const std::string& name, const validation::CaseResult* r, std::size_t k, std::size_t n) {
     if (r == nullptr) {
       std::fprintf(stderr, "[%zu/%zu] %s ...\n", k, n, name.c_str());
-    } else {
-      std::size_t passed = 0;
-      for (const auto& c : r->checks) passed += c.pass ? 1 : 0;
-      std::fprintf(stderr, "[%zu/%zu] %s: %zu of %zu checks pass (%.1f s)\n", k, n, name.c_str(), passed,
-                   r->checks.size(), r->seconds);
+      return;
     }
+    std::size_t passed = 0;
+    for (const auto& c : r->checks) passed += c.pass ? 1 : 0;
+    std::fprintf(stderr, "[%zu/%zu] %s: %zu of %zu checks pass (%.1f s)\n", k, n, name.c_str(), passed,
+                 r->checks.size(), r->seconds);
+    if (!o.out.empty()) validation::record_costs({*r}, std::filesystem::path(o.out) / "costs.json");
+    if (!o.record_costs.empty()) validation::record_costs({*r}, o.record_costs);
   };
-  const auto results = validation::run(o.quick, o.only, o.quick ? validation::Progress{} : progress);
+  const auto deposited = [](const scene::SceneConfig& cfg, double wall_s) {
+    std::fprintf(stderr, "    deposition done: r_p = %.3g um, U0 = %.3g m/s, Ad = %.3g, N = %lld, seed %lld (%.0f s)\n",
+                 cfg.particle.radius * 1e6, cfg.deposition.velocity, scene::adhesion_parameter(cfg),
+                 static_cast<long long>(cfg.deposition.count), static_cast<long long>(cfg.run.seed), wall_s);
+  };
+  if (!o.out.empty()) std::filesystem::create_directories(o.out);
+  const auto results = o.quick ? validation::run(o.quick, o.only) : validation::run(o.quick, o.only, progress, deposited);
   std::cout << validation::table(results);
   std::size_t checks = 0, failed = 0;
   double seconds = 0.0;
@@ -62,6 +83,9 @@ void register_validate(CLI::App& app) {
   c->add_option("--case", o->only, "Run one case (see --list)");
   c->add_option("--out", o->out, "Directory for validation.json and validation.md");
   c->add_flag("--list", o->list, "List the cases");
+  c->add_option("--costs", o->costs, "Cost record the estimate is read from")->capture_default_str();
+  c->add_option("--record-costs", o->record_costs,
+                "Also add the wall times of the depositions to this cost record (e.g. validation/plans/costs.json)");
   c->callback([o] { run_validate(*o); });
 }
 

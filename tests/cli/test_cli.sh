@@ -31,6 +31,10 @@ expect_error "non-numeric value"         contact collide --speed abc
 expect_error "unknown option"            contact collide --speed 1 --bogus 3
 expect_error "unknown model"             contact collide --speed 1 --model dmt
 expect_error "unstable time step"        contact collide --speed 1 --time-step-fraction 0.9
+echo "not a cost record" > "$work/not-costs.json"
+expect_error "validate: a cost record that is not one" validate --case regimes --costs "$work/not-costs.json"
+expect_error "validate: --record-costs not a record"   validate --case regimes --record-costs "$work/not-costs.json"
+expect_error "validate: unknown case"                  validate --case regime
 expect_error "pull-off without adhesion" contact pulloff --model hertz
 expect_error "bad threshold mode"        contact threshold --mode spinning
 expect_error "unwritable output"         contact curve --out /proc/nonexistent/x.csv
