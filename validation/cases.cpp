@@ -21,10 +21,36 @@ namespace adem::validation {
 namespace {
 
 Check make(std::string q, double e, double m, double tol, std::string kind, std::string reason, bool pass) {
-  return {std::move(q), e, m, tol, std::move(kind), std::move(reason), pass};
+  Check c;
+  c.quantity = std::move(q);
+  c.expected = e;
+  c.measured = m;
+  c.tolerance = tol;
+  c.kind = std::move(kind);
+  c.reason = std::move(reason);
+  c.pass = pass;
+  return c;
 }
 
 }  // namespace
+
+const char* to_string(Status s) {
+  switch (s) {
+    case Status::agrees: return "agrees";
+    case Status::fails: return "fails";
+    case Status::differs: return "known difference";
+    case Status::regressed: return "regressed";
+    case Status::unexpected: return "agrees (known difference gone)";
+  }
+  return "?";
+}
+
+Status Check::status() const {
+  if (!known) return pass ? Status::agrees : Status::fails;
+  if (pass) return Status::unexpected;
+  return std::isfinite(measured) && std::abs(measured - reference) <= reference_tolerance ? Status::differs
+                                                                                           : Status::regressed;
+}
 
 Check relative(std::string q, double e, double m, double tol, std::string reason) {
   return make(std::move(q), e, m, tol, "rel", std::move(reason), std::isfinite(m) && std::abs(m / e - 1.0) <= tol);
@@ -218,16 +244,16 @@ const std::vector<Case>& cases() {
       {"equilibrium-dem", "two-particle DEM on both sides of the sliding and rolling lines", true,
        no_depositions(equilibrium_dem)},
       {"regimes", "depositions at Ad = 100, 4.8, 0.1, 1e-3 land in the paper's regime ranges", false, regimes,
-       regimes_scenes},
+       regimes_scenes, Kind::comparison},
       {"equal-ad", "Ad = 4.8 from three (r_p, U0, w): equal phi within the seed spread", false, equal_ad,
-       equal_ad_scenes},
+       equal_ad_scenes, Kind::comparison},
       {"equal-ad-elastic", "Ad = 4.8 and w/(E R) = 6e-5 from three (r_p, U0, w, E): equal phi within the seed spread",
        false, equal_ad_elastic, equal_ad_elastic_scenes},
       {"equal-ad-similar",
        "Ad = 0.96 at r_p 10 and 50 um with w/(E R), the weight number and gH/U0^2 equal: equal phi within the seed spread",
        false, equal_ad_similar, equal_ad_similar_scenes},
       {"paper-tables", "Table 1 (L-sensitivity) and Table 3 (cases a-g) against the paper", false, paper_tables,
-       paper_tables_scenes},
+       paper_tables_scenes, Kind::comparison},
       {"statistics", "force-tail fits recover theta, beta of a synthetic f^theta e^(-beta f)", true,
        no_depositions(statistics)},
   };

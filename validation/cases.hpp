@@ -9,6 +9,16 @@
 
 namespace adem::validation {
 
+// What a check's measurement says (docs/validation.md, "Verification and comparison"):
+//   agrees      within the tolerance of the expected value
+//   fails       outside it, and no known difference explains it: the suite fails
+//   differs     a known difference from the paper: outside the paper's tolerance, within the regression tolerance of
+//               our own measured reference value (the expected-failure convention: it does not fail the suite)
+//   regressed   a known difference that moved off our reference: the suite fails
+//   unexpected  a known difference that now agrees with the paper: reported, not a failure
+enum class Status { agrees, fails, differs, regressed, unexpected };
+const char* to_string(Status s);
+
 struct Check {
   std::string quantity;
   double expected = 0.0;
@@ -16,7 +26,13 @@ struct Check {
   double tolerance = 0.0;
   std::string kind;    // "rel" (|m/e - 1| <= tol), "abs" (|m - e| <= tol), "bool" (1 = yes, 0 = no)
   std::string reason;  // why this tolerance
-  bool pass = false;
+  bool pass = false;   // agrees with the expected value
+  // A known difference (validation/known_differences.cpp): our reference value, its tolerance (absolute) and why.
+  bool known = false;
+  double reference = 0.0, reference_tolerance = 0.0;
+  std::string known_reason;
+  Status status() const;
+  bool ok() const { return status() != Status::fails && status() != Status::regressed; }
 };
 
 Check relative(std::string quantity, double expected, double measured, double tol, std::string reason);
@@ -27,6 +43,11 @@ Check boolean(std::string quantity, bool expected, bool measured, std::string re
 // record of docs/validation.md, "Estimates"); it is called from one thread at a time.
 using Deposited = std::function<void(const scene::SceneConfig& resolved, double wall_time_s)>;
 
+// A verification case tests our laws against analytic values, or a skip against a full run: it must pass. A
+// comparison case sets our packings against the paper's numbers; where they differ for a reason we measured, the
+// difference is a known one with our value as the regression reference.
+enum class Kind { verification, comparison };
+
 struct Case {
   std::string name;
   std::string description;
@@ -36,6 +57,7 @@ struct Case {
   std::function<std::vector<scene::SceneConfig>(bool quick)> scenes = [](bool) {
     return std::vector<scene::SceneConfig>{};
   };
+  Kind kind = Kind::verification;
 };
 
 // The scenes in their order with repeats dropped (equal workflow::case_key: the same scene): what a case deposits,

@@ -8,13 +8,29 @@
 
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
+#include "validation/known_differences.hpp"
 
 namespace adem::validation {
 
 bool CaseResult::pass() const {
   for (const auto& c : checks)
-    if (!c.pass) return false;
+    if (!c.ok()) return false;
   return !checks.empty();
+}
+
+Tally tally(const std::vector<CaseResult>& results) {
+  Tally t;
+  for (const auto& r : results) {
+    t.seconds += r.seconds;
+    for (const auto& c : r.checks) {
+      ++t.checks;
+      const Status s = c.status();
+      if (!c.ok()) ++t.failed;
+      if (s == Status::differs) ++t.known;
+      if (s == Status::unexpected) ++t.unexpected;
+    }
+  }
+  return t;
 }
 
 std::vector<const Case*> select(bool quick, const std::string& only) {
@@ -38,13 +54,14 @@ std::vector<CaseResult> run(bool quick, const std::string& only, const Progress&
   for (std::size_t k = 0; k < chosen.size(); ++k) {
     const Case& c = *chosen[k];
     if (progress) progress(c.name, nullptr, k + 1, chosen.size());
-    CaseResult r{c.name, c.description, {}, 0.0, {}};
+    CaseResult r{c.name, c.description, c.kind, {}, 0.0, {}};
     const Deposited collect = [&](const scene::SceneConfig& cfg, double wall_s) {
       r.depositions.push_back({workflow::case_key(cfg), wall_s});
       if (deposited) deposited(cfg, wall_s);
     };
     const auto t0 = std::chrono::steady_clock::now();
     r.checks = c.run(quick, collect);
+    apply_known_differences(c.name, r.checks);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (progress) progress(c.name, &r, k + 1, chosen.size());
     out.push_back(std::move(r));
@@ -116,6 +133,18 @@ std::string tol(const Check& c) {
   if (c.kind == "bool") return "-";
   return (c.kind == "rel" ? "rel " : "abs ") + num(c.tolerance);
 }
+// The table's last column: yes / NO, and for a known difference "known" (within its reference), "NO: regressed"
+// (off it) or "yes: known gone" (agrees with the paper now).
+std::string verdict(const Check& c) {
+  switch (c.status()) {
+    case Status::agrees: return "yes";
+    case Status::fails: return "NO";
+    case Status::differs: return "known";
+    case Status::regressed: return "NO: regressed";
+    case Status::unexpected: return "yes: known gone";
+  }
+  return "?";
+}
 }  // namespace
 
 // The quantity column is as wide as its longest entry: a quantity is never cut.
@@ -135,14 +164,26 @@ std::string table(const std::vector<CaseResult>& r) {
   row("case", "quantity", "expected", "measured", "tolerance", "pass");
   for (const auto& cr : r)
     for (const auto& c : cr.checks)
-      row(cr.name, c.quantity, num(c.expected), num(c.measured), tol(c), c.pass ? "yes" : "NO");
+      row(cr.name, c.quantity, num(c.expected), num(c.measured), tol(c), verdict(c));
+  return os.str();
+}
+
+std::string known_list(const std::vector<CaseResult>& r) {
+  std::ostringstream os;
+  for (const auto& cr : r)
+    for (const auto& c : cr.checks) {
+      if (!c.known) continue;
+      os << "  " << cr.name << ", " << c.quantity << ": " << to_string(c.status()) << "; paper " << num(c.expected)
+         << ", ours " << num(c.measured) << " (reference " << num(c.reference) << " +- " << num(c.reference_tolerance)
+         << "): " << c.known_reason << "\n";
+    }
   return os.str();
 }
 
 void write_reports(const std::vector<CaseResult>& r, bool quick, const std::filesystem::path& dir) {
   nlohmann::json j;
   j["quick"] = quick;
-  std::size_t checks = 0, failed = 0;
+  const Tally t = tally(r);
   std::ostringstream md;
   md << "# adem validate" << (quick ? " --quick" : "") << "\n\n| case | quantity | expected | measured | tolerance | "
      << "pass | why this tolerance |\n|---|---|---|---|---|---|---|\n";
@@ -152,19 +193,32 @@ void write_reports(const std::vector<CaseResult>& r, bool quick, const std::file
     jc["description"] = cr.description;
     jc["seconds"] = cr.seconds;
     jc["pass"] = cr.pass();
+    jc["kind"] = cr.kind == Kind::comparison ? "comparison" : "verification";
     for (const auto& c : cr.checks) {
-      ++checks;
-      if (!c.pass) ++failed;
-      jc["checks"].push_back({{"quantity", c.quantity}, {"expected", c.expected}, {"measured", c.measured},
-                              {"tolerance", c.tolerance}, {"kind", c.kind}, {"reason", c.reason}, {"pass", c.pass}});
+      nlohmann::json jk = {{"quantity", c.quantity}, {"expected", c.expected}, {"measured", c.measured},
+                           {"tolerance", c.tolerance}, {"kind", c.kind}, {"reason", c.reason}, {"pass", c.ok()},
+                           {"agrees", c.pass}, {"status", to_string(c.status())}};
+      if (c.known)
+        jk["known_difference"] = {
+            {"reference", c.reference}, {"tolerance", c.reference_tolerance}, {"reason", c.known_reason}};
+      jc["checks"].push_back(jk);
+      const std::string v = verdict(c);
       md << "| " << cr.name << " | " << c.quantity << " | " << num(c.expected) << " | " << num(c.measured) << " | "
-         << tol(c) << " | " << (c.pass ? "yes" : "**NO**") << " | " << c.reason << " |\n";
+         << tol(c) << " | " << (c.ok() ? v : "**" + v + "**") << " | "
+         << (c.known ? c.reason + "; known difference (reference " + num(c.reference) + " ± " +
+                           num(c.reference_tolerance) + "): " + c.known_reason
+                     : c.reason)
+         << " |\n";
     }
     j["cases"].push_back(jc);
   }
-  j["checks"] = checks;
-  j["failed"] = failed;
-  md << "\n" << checks - failed << " of " << checks << " checks pass.\n";
+  j["checks"] = t.checks;
+  j["failed"] = t.failed;
+  j["known_differences"] = t.known;
+  j["known_differences_gone"] = t.unexpected;
+  md << "\n" << t.checks - t.failed << " of " << t.checks << " checks pass";
+  if (t.known > 0) md << ", " << t.known << " of them known differences from the paper";
+  md << ".\n";
   io::write_text_atomically(dir / "validation.json", j.dump(2) + "\n");
   io::write_text_atomically(dir / "validation.md", md.str());
 }

@@ -18,11 +18,20 @@ struct DepositionTime {
 
 struct CaseResult {
   std::string name, description;
+  Kind kind = Kind::verification;
   std::vector<Check> checks;
   double seconds = 0.0;
   std::vector<DepositionTime> depositions;
-  bool pass() const;
+  bool pass() const;  // every check ok (Check::ok: agrees, or a known difference within its reference)
 };
+
+// The counts of a run: checks, the failed ones (fails or regressed), the known differences within their
+// references, and those that agree with the paper now.
+struct Tally {
+  std::size_t checks = 0, failed = 0, known = 0, unexpected = 0;
+  double seconds = 0.0;
+};
+Tally tally(const std::vector<CaseResult>& results);
 
 // The cases a run does: only this one (an InputError naming the known cases if there is none), or all of the mode.
 std::vector<const Case*> select(bool quick, const std::string& only);
@@ -59,6 +68,8 @@ std::string describe(const RunEstimate& e);
 void record_costs(const std::vector<CaseResult>& results, const std::filesystem::path& file);
 
 std::string table(const std::vector<CaseResult>& r);
+// One line per known difference of the results: its status, the paper's and our value, the reference, the reason.
+std::string known_list(const std::vector<CaseResult>& r);
 void write_reports(const std::vector<CaseResult>& r, bool quick, const std::filesystem::path& dir);
 
 }  // namespace adem::validation

@@ -46,7 +46,8 @@ void run_validate(const ValidateOptions& o) {
       return;
     }
     std::size_t passed = 0;
-    for (const auto& c : r->checks) passed += c.pass ? 1 : 0;
+    for (const auto& c : r->checks)
+      if (c.ok()) ++passed;
     std::fprintf(stderr, "[%zu/%zu] %s: %zu of %zu checks pass (%.1f s)\n", k, n, name.c_str(), passed,
                  r->checks.size(), r->seconds);
     if (!o.out.empty()) validation::record_costs({*r}, std::filesystem::path(o.out) / "costs.json");
@@ -60,20 +61,18 @@ void run_validate(const ValidateOptions& o) {
   if (!o.out.empty()) std::filesystem::create_directories(o.out);
   const auto results = o.quick ? validation::run(o.quick, o.only) : validation::run(o.quick, o.only, progress, deposited);
   std::cout << validation::table(results);
-  std::size_t checks = 0, failed = 0;
-  double seconds = 0.0;
-  for (const auto& r : results) {
-    seconds += r.seconds;
-    for (const auto& c : r.checks) {
-      ++checks;
-      failed += c.pass ? 0 : 1;
-    }
-  }
+  const validation::Tally t = validation::tally(results);
+  if (t.known + t.unexpected > 0)
+    std::cout << "known differences from the paper (not failures while within their reference):\n"
+              << validation::known_list(results);
   if (!o.out.empty()) validation::write_reports(results, o.quick, o.out);
-  std::printf("%zu passed, %zu failed  (%zu cases, %.1f s)%s\n", checks - failed, failed, results.size(), seconds,
+  std::printf("%zu passed, %zu failed  (%zu cases, %.1f s)%s%s\n", t.checks - t.failed, t.failed, results.size(),
+              t.seconds,
+              t.known > 0 ? ("; " + std::to_string(t.known) + " of the passed are known differences").c_str() : "",
               o.out.empty() ? "" : ("; reports in " + o.out + "/validation.{json,md}").c_str());
-  if (failed > 0) throw std::runtime_error("validation failed: " + std::to_string(failed) + " of " +
-                                           std::to_string(checks) + " checks");
+  if (t.failed > 0)
+    throw std::runtime_error("validation failed: " + std::to_string(t.failed) + " of " + std::to_string(t.checks) +
+                             " checks");
 }
 
 void register_validate(CLI::App& app) {

@@ -2,7 +2,8 @@
 add_test(NAME validate_quick COMMAND adem validate --quick --out ${CMAKE_CURRENT_BINARY_DIR}/validate-quick)
 set_tests_properties(validate_quick PROPERTIES LABELS validation)
 
-# The estimate of a validation run from recorded costs, and the record it leaves.
+# The estimate of a validation run from recorded costs and the record it leaves; the known differences.
 adem_test(test_validation unit adem_validation SOURCES
   test_estimate.cpp
+  test_known.cpp
 )
