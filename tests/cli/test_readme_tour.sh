@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The README's tour as a user runs it: every `$ adem ...` line of an indented block of README.md is run, in order,
-# in one empty folder, and its printed lines (stdout and stderr) are compared with the lines the README shows under
-# it. A README line "..." stands for any number of lines; the lines between two "..." must appear in that order,
-# one after another. What differs from run to run is masked on both sides before the comparison: wall and
+# The README's tour as a user runs it: every `$ adem ...` line of an indented block of README.md (and then of the
+# docs/*.md pages, whose blocks follow the same convention) is run, in order, in one empty folder, and its printed
+# lines (stdout and stderr) are compared with the lines the page shows under it. A shown line "..." stands for any
+# number of lines; the lines between two "..." must appear in that order, one after another. What differs from run to run is masked on both sides before the comparison: wall and
 # analysis times, the validation's case count and time, the sweep's per-case progress lines (their order depends
 # on which of the parallel cases ends first) and its wall-time column. A block whose shown output has an
 # "adem: error:" line expects a non-zero exit, every other one exit 0.
@@ -21,13 +21,14 @@ fail=0; passed=0; skipped=0
 
 # The blocks: "CMD<TAB>command" then "OUT<TAB>line" for each shown line, "END" after each command.
 awk '
+  FNR == 1 { flush() }
   function flush() { if (cmd != "") { print "CMD\t" cmd; for (k = 1; k <= n; ++k) print "OUT\t" out[k]; print "END" }
                      cmd = ""; n = 0 }
   /^    \$ adem / { flush(); c = substr($0, 7); sub(/[ ]+#.*$/, "", c); cmd = c; next }
   /^    / && cmd != "" { out[++n] = substr($0, 5); next }
   { flush() }
   END { flush() }
-' "$readme" > "$work/blocks"
+' "$readme" "$source_dir"/docs/*.md > "$work/blocks"
 
 mask() {
   sed -E -e 's/wall [0-9.]+ s/wall <t> s/' \

@@ -17,7 +17,7 @@ namespace {
 constexpr double deg = pi / 180.0;
 }  // namespace
 
-TEST_CASE("a point's record says whether it holds, by which limit, and how far the load could grow", "[report]") {
+TEST_CASE("a point's record says whether it holds, by which limit, and how far the load could grow", "[output]") {
   const adem::twobody::PairSetup s;  // JKR, r_p = 1 µm, equal spheres
   const Problem p = make_problem(s);
   const double theta = 30.0;
@@ -40,7 +40,7 @@ TEST_CASE("a point's record says whether it holds, by which limit, and how far t
   }
 }
 
-TEST_CASE("without adhesion a point has no F_C: no largest load, and the text says why rolling is free", "[report]") {
+TEST_CASE("without adhesion a point has no F_C: no largest load, and the text says why rolling is free", "[output]") {
   adem::twobody::PairSetup s;
   s.model = adem::contact::NormalModel::hertz;
   s.material.work_of_adhesion = 0.0;
@@ -57,7 +57,7 @@ TEST_CASE("without adhesion a point has no F_C: no largest load, and the text sa
   CHECK_THAT(t, !Contains("F_C)"));  // the load is not given in units of a force that does not exist
 }
 
-TEST_CASE("the compliant geometry is named and its loaded angle reported", "[report]") {
+TEST_CASE("the compliant geometry is named and its loaded angle reported", "[output]") {
   const adem::twobody::PairSetup s;
   Problem p = make_problem(s);
   p.compliant = parse_compliant_geometry("geometry", "compliant");
@@ -70,7 +70,7 @@ TEST_CASE("the compliant geometry is named and its loaded angle reported", "[rep
   CHECK_THROWS_AS(parse_compliant_geometry("geometry", "soft"), adem::InputError);
 }
 
-TEST_CASE("the verification report sums the agreements of its mechanisms and lists every point", "[report]") {
+TEST_CASE("the verification report sums the agreements of its mechanisms and lists every point", "[output]") {
   const adem::twobody::PairSetup s;
   std::vector<VerificationPoint> pts(3);
   pts[0].mechanism = Mechanism::sliding;
@@ -96,7 +96,7 @@ TEST_CASE("the verification report sums the agreements of its mechanisms and lis
   CHECK_THAT(t, Contains("rolling: 1 points, 0 held, 1 agree"));
 }
 
-TEST_CASE("the diagram summary has a line per radius and its forces at 90 degrees in F_C", "[report]") {
+TEST_CASE("the diagram summary has a line per radius and its forces at 90 degrees in F_C", "[output]") {
   DiagramOptions o;
   o.radii = {1e-6, 10e-6};
   o.points = 41;

@@ -37,7 +37,7 @@ double column_min(const std::string& csv, const std::string& column, const std::
 }
 }  // namespace
 
-TEST_CASE("the curve CSV is scaled by the JKR constants only when the pair is adhesive", "[report]") {
+TEST_CASE("the curve CSV is scaled by the JKR constants only when the pair is adhesive", "[output]") {
   PairSetup jkr;
   const contact::PairConstants pc = pair_constants(jkr);
   const std::string a = curve_csv(curve(jkr, -1.5 * pc.delta_C, 4.0 * pc.delta_C, 801), pc);
@@ -54,7 +54,7 @@ TEST_CASE("the curve CSV is scaled by the JKR constants only when the pair is ad
   CHECK(column_min(h, "force_n", "approach") >= 0.0);  // no tension without adhesion
 }
 
-TEST_CASE("a collision's record and text tell a sticking impact from a rebound", "[report]") {
+TEST_CASE("a collision's record and text tell a sticking impact from a rebound", "[output]") {
   const PairSetup s;
   const CollisionResult slow = collide(s, 0.01), fast = collide(s, 2.5);
   const auto js = collision_json(s, slow), jf = collision_json(s, fast);
@@ -68,7 +68,7 @@ TEST_CASE("a collision's record and text tell a sticking impact from a rebound",
   CHECK_THAT(collision_text(s, fast), Contains("sphere-sphere"));
 }
 
-TEST_CASE("the pull-off record gives F_C = 3/2 pi w R and the measured tension in its units", "[report]") {
+TEST_CASE("the pull-off record gives F_C = 3/2 pi w R and the measured tension in its units", "[output]") {
   const PairSetup s;  // equal spheres: R = r_p / 2
   const PulloffResult r = pulloff(s, 0.0, 2.0, 1e-3, true);
   const auto j = pulloff_json(s, r);
@@ -81,7 +81,7 @@ TEST_CASE("the pull-off record gives F_C = 3/2 pi w R and the measured tension i
   CHECK_THAT(column_min(csv, "force_over_fc", "retract"), WithinRel(-r.peak_tension_over_fc, 1e-9));
 }
 
-TEST_CASE("a threshold's text says held below the limit and slipped above it", "[report]") {
+TEST_CASE("a threshold's text says held below the limit and slipped above it", "[output]") {
   const PairSetup s;
   const ThresholdResult below = threshold(s, ThresholdMode::sliding, 0.9);
   const ThresholdResult above = threshold(s, ThresholdMode::sliding, 1.1);
@@ -90,7 +90,7 @@ TEST_CASE("a threshold's text says held below the limit and slipped above it", "
   CHECK(threshold_json(s, above, 1.1)["held"] == false);
 }
 
-TEST_CASE("the restitution sweep spans its speeds logarithmically and finds the sticking speed", "[report]") {
+TEST_CASE("the restitution sweep spans its speeds logarithmically and finds the sticking speed", "[output]") {
   const PairSetup s;
   const auto rows = restitution_sweep(s, 0.01, 10.0, 13);
   REQUIRE(rows.size() == 13);
