@@ -173,7 +173,7 @@ std::string known_list(const std::vector<CaseResult>& r) {
   for (const auto& cr : r)
     for (const auto& c : cr.checks) {
       if (!c.known) continue;
-      os << "  " << cr.name << ", " << c.quantity << ": " << to_string(c.status()) << "; paper " << num(c.expected)
+      os << "  " << cr.name << ", " << c.quantity << ": " << to_string(c.status()) << "; expected " << num(c.expected)
          << ", ours " << num(c.measured) << " (reference " << num(c.reference) << " +- " << num(c.reference_tolerance)
          << "): " << c.known_reason << "\n";
     }
