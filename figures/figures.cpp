@@ -363,7 +363,7 @@ void fig_phi_ad(Context& cx, const fs::path& dir) {
   std::ostringstream gp;
   gp << "set title \"Fig. 3: φ(Ad) with the fit φ_{RCP} - φ = α Ad^{λ}\\n"
      << caption() << "\" font ',10'\n"
-     << "set logscale x\nset xlabel 'Ad = ω / (2 ρ_p U0² R)'\nset ylabel 'φ'\nset yrange [0:0.7]\nset key right top\n"
+     << "set logscale x\nset format x '10^{%L}'\nset xlabel 'Ad = ω / (2 ρ_p U0² R)'\nset ylabel 'φ'\nset yrange [0:0.7]\nset key right top\n"
      << "plot '" << local(dir / "phi_ad.csv") << "' every ::1 using 2:3 with points pt 6 title 'adem', (x <= 20 ? "
      << paper::phi_rcp << " - " << paper::alpha << " * x**" << paper::lambda
      << " : NaN) title 'paper fit 0.64 - 0.134 Ad^{0.513} (Ad ≤ 20)' lw 2 dt 2 lc 'red'";
@@ -395,7 +395,7 @@ void fig_z_ad(Context& cx, const fs::path& dir) {
   gp << "set title \"Fig. 4: Z(Ad) with the fit Z = a - b log10 Ad (Ad > 1); dotted: the isostatic limits d + 1 "
         "and 2d\\n"
      << caption() << "\" font ',10'\n"
-     << "set logscale x\nset xlabel 'Ad = ω / (2 ρ_p U0² R)'\nset ylabel 'Z'\nset yrange [0:7]\nset arrow from 1, "
+     << "set logscale x\nset format x '10^{%L}'\nset xlabel 'Ad = ω / (2 ρ_p U0² R)'\nset ylabel 'Z'\nset yrange [0:7]\nset arrow from 1, "
         "graph 0 to 1, graph 1 "
         "nohead dt 2\nset key right top\n"
      << "plot '" << local(dir / "z_ad.csv") << "' every ::1 using 2:4 with points pt 6 title 'adem', (x > 1 ? "
@@ -476,7 +476,7 @@ void fig_table3(Context& cx, const fs::path& dir) {
   gp << "set multiplot layout 1,2 title \"Table 3: φ and Z of cases a–g (mean ± sd over the seeds) against the "
         "paper's\\n"
      << caption() << "\" font ',10'\n"
-     << "set logscale x\nset xlabel 'Ad'\nset key left bottom\nset ylabel 'φ'\n"
+     << "set logscale x\nset format x '10^{%L}'\nset xlabel 'Ad'\nset key left bottom\nset ylabel 'φ'\n"
      << "plot '" << local(dir / "table3.csv")
      << "' every ::1 using 2:4:5 with yerrorbars pt 7 title 'adem', '' every ::1 "
      << "using 2:6 with points pt 6 ps 2 title 'paper'\nset ylabel 'Z'\nset key left bottom\n"
