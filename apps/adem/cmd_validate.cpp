@@ -1,15 +1,18 @@
 // adem validate: the named validation cases (validation/cases.cpp): a table on stdout, JSON + Markdown (and the
 // depositions' costs) in --out, a non-zero exit when any check fails; before a long run, its estimate.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "dem/scene/config.hpp"
 #include "validation/runner.hpp"
+#include "workflow/heartbeat.hpp"
 
 namespace adem::cli {
 
@@ -40,11 +43,17 @@ void run_validate(const ValidateOptions& o) {
 
   // Without --quick, a line on stderr as each case starts and ends and as each deposition ends (the deposition
   // cases take minutes each); the costs of a finished case are recorded at once, so an interrupted run keeps them.
-  const auto progress = [&o](const std::string& name, const validation::CaseResult* r, std::size_t k, std::size_t n) {
+  // While a case runs, a line every minute: its depositions can take a quarter of an hour each.
+  std::optional<workflow::Heartbeat> heartbeat;
+  const auto progress = [&](const std::string& name, const validation::CaseResult* r, std::size_t k, std::size_t n) {
     if (r == nullptr) {
       std::fprintf(stderr, "[%zu/%zu] %s ...\n", k, n, name.c_str());
+      heartbeat.emplace(std::chrono::minutes(1), [name](double elapsed_s) {
+        std::fprintf(stderr, "    running: %s (%.0f min)\n", name.c_str(), elapsed_s / 60.0);
+      });
       return;
     }
+    heartbeat.reset();
     std::size_t passed = 0;
     for (const auto& c : r->checks)
       if (c.ok()) ++passed;
