@@ -61,7 +61,8 @@ std::vector<CaseResult> run(bool quick, const std::string& only, const Progress&
     };
     const auto t0 = std::chrono::steady_clock::now();
     r.checks = c.run(quick, collect);
-    apply_known_differences(c.name, r.checks);
+    // The references are measured at the paper's sizes: a quick (reduced) run is judged against the paper alone.
+    if (!quick) apply_known_differences(c.name, r.checks);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (progress) progress(c.name, &r, k + 1, chosen.size());
     out.push_back(std::move(r));
@@ -96,6 +97,8 @@ bool worth_saying(const RunEstimate& e) {
 }
 
 std::string describe(const RunEstimate& e) {
+  if (e.recorded == 0)
+    return "no recorded costs for its " + std::to_string(e.depositions) + " depositions (no estimate)";
   std::vector<CaseEstimate> longest = e.cases;
   std::stable_sort(longest.begin(), longest.end(),
                    [](const CaseEstimate& a, const CaseEstimate& b) { return a.wall_s > b.wall_s; });
@@ -112,15 +115,11 @@ std::string describe(const RunEstimate& e) {
   return s;
 }
 
-void record_costs(const std::vector<CaseResult>& results, const std::filesystem::path& file) {
+void record_deposition(const std::string& case_name, const scene::SceneConfig& resolved, double wall_time_s,
+                       const std::filesystem::path& file) {
   workflow::CostRecord r = workflow::read_costs(file);
-  std::size_t added = 0;
-  for (const auto& cr : results)
-    for (const auto& d : cr.depositions) {
-      r.cases[d.key] = {d.wall_time_s, "validate", cr.name, ""};
-      ++added;
-    }
-  if (added > 0) workflow::write_costs(r, file);
+  r.cases[workflow::case_key(resolved)] = {wall_time_s, "validate", case_name, ""};
+  workflow::write_costs(r, file);
 }
 
 namespace {

@@ -61,11 +61,13 @@ RunEstimate estimate(const std::vector<const Case*>& chosen, bool quick, const w
 // Above a minute, or a deposition without a record.
 bool worth_saying(const RunEstimate& e);
 // "estimate from recorded costs: 52 min (24 of 29 depositions recorded; the longest paper-tables (40 min), regimes
-// (9 min), equal-ad (2 min)); 5 depositions without a recorded cost, not counted".
+// (9 min), equal-ad (2 min)); 5 depositions without a recorded cost, not counted", or with none recorded "no
+// recorded costs for its 4 depositions (no estimate)".
 std::string describe(const RunEstimate& e);
-// The depositions' wall times of the results added to the cost record in `file` (created if missing; labelled
-// plan "validate" and the case's name).
-void record_costs(const std::vector<CaseResult>& results, const std::filesystem::path& file);
+// A deposition's wall time added to the cost record in `file` (created if missing; labelled plan "validate" and
+// the case's name), as it ends.
+void record_deposition(const std::string& case_name, const scene::SceneConfig& resolved, double wall_time_s,
+                       const std::filesystem::path& file);
 
 std::string table(const std::vector<CaseResult>& r);
 // One line per known difference of the results: its status, the paper's and our value, the reference, the reason.

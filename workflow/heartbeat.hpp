@@ -1,7 +1,7 @@
 #pragma once
 // A line now and then while a long in-process job runs (adem validate's depositions): `beat` is called with the
-// elapsed wall time every `interval` until the Heartbeat is destroyed, from a thread of its own. Destruction stops it
-// at once (it does not wait for the next beat).
+// elapsed wall time every `interval` until the Heartbeat is destroyed, from a thread of its own. Destruction does not
+// wait for the next beat (only for one in progress to return); `beat` must not throw.
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -16,8 +16,11 @@ class Heartbeat {
       : thread_([this, interval, beat = std::move(beat)] {
           const auto t0 = std::chrono::steady_clock::now();
           std::unique_lock<std::mutex> lock(m_);
-          while (!cv_.wait_for(lock, interval, [this] { return stop_; }))
+          while (!cv_.wait_for(lock, interval, [this] { return stop_; })) {
+            lock.unlock();  // the beat runs without the lock: the destructor can set stop_ meanwhile
             beat(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+            lock.lock();
+          }
         }) {}
   Heartbeat(const Heartbeat&) = delete;
   Heartbeat& operator=(const Heartbeat&) = delete;

@@ -41,11 +41,14 @@ void run_validate(const ValidateOptions& o) {
   const validation::RunEstimate e = validation::estimate(chosen, o.quick, known);
   if (validation::worth_saying(e)) std::fprintf(stderr, "%s\n", validation::describe(e).c_str());
 
-  // Without --quick, a line on stderr as each case starts and ends and as each deposition ends (the deposition
-  // cases take minutes each); the costs of a finished case are recorded at once, so an interrupted run keeps them.
-  // While a case runs, a line every minute: its depositions can take a quarter of an hour each.
+  // Without --quick, a line on stderr as each case starts and ends, as each deposition ends and every minute while
+  // a case runs (the deposition cases take minutes each). In both modes each deposition's cost is recorded as it
+  // ends (OUT/costs.json, --record-costs), so an interrupted run keeps what it measured.
   std::optional<workflow::Heartbeat> heartbeat;
+  std::string current;
   const auto progress = [&](const std::string& name, const validation::CaseResult* r, std::size_t k, std::size_t n) {
+    current = name;
+    if (o.quick) return;
     if (r == nullptr) {
       std::fprintf(stderr, "[%zu/%zu] %s ...\n", k, n, name.c_str());
       heartbeat.emplace(std::chrono::minutes(1), [name](double elapsed_s) {
@@ -59,16 +62,17 @@ void run_validate(const ValidateOptions& o) {
       if (c.ok()) ++passed;
     std::fprintf(stderr, "[%zu/%zu] %s: %zu of %zu checks pass (%.1f s)\n", k, n, name.c_str(), passed,
                  r->checks.size(), r->seconds);
-    if (!o.out.empty()) validation::record_costs({*r}, std::filesystem::path(o.out) / "costs.json");
-    if (!o.record_costs.empty()) validation::record_costs({*r}, o.record_costs);
   };
-  const auto deposited = [](const scene::SceneConfig& cfg, double wall_s) {
+  const auto deposited = [&](const scene::SceneConfig& cfg, double wall_s) {
+    if (!o.out.empty()) validation::record_deposition(current, cfg, wall_s, std::filesystem::path(o.out) / "costs.json");
+    if (!o.record_costs.empty()) validation::record_deposition(current, cfg, wall_s, o.record_costs);
+    if (o.quick) return;
     std::fprintf(stderr, "    deposition done: r_p = %.3g um, U0 = %.3g m/s, Ad = %.3g, N = %lld, seed %lld (%.0f s)\n",
                  cfg.particle.radius * 1e6, cfg.deposition.velocity, scene::adhesion_parameter(cfg),
                  static_cast<long long>(cfg.deposition.count), static_cast<long long>(cfg.run.seed), wall_s);
   };
   if (!o.out.empty()) std::filesystem::create_directories(o.out);
-  const auto results = o.quick ? validation::run(o.quick, o.only) : validation::run(o.quick, o.only, progress, deposited);
+  const auto results = validation::run(o.quick, o.only, progress, deposited);
   std::cout << validation::table(results);
   const validation::Tally t = validation::tally(results);
   if (t.known + t.unexpected > 0)

@@ -70,6 +70,8 @@ run_block() {  # run_block "command" expected-file
     "adem figure all --min-ad"* | "adem figure all --out"*) echo "skip (hours at the paper's sizes): $cmd"; skipped=$((skipped+1)); return ;;
     "adem figure all --quick"*) echo "skip (5 minutes; tests/cli/test_figure.sh runs the figure plans): $cmd"; skipped=$((skipped+1)); return ;;
     "adem bench"*) echo "skip (the README's table elides columns; tests/bench runs it): $cmd"; skipped=$((skipped+1)); return ;;
+    "adem validate --quick"*) ;;
+    "adem validate"*) echo "skip (the full validation takes most of an hour): $cmd"; skipped=$((skipped+1)); return ;;
   esac
   local args=${cmd#adem }
   # shellcheck disable=SC2086  # the README's words, split as a shell would

@@ -61,8 +61,13 @@ TEST_CASE("a collision's record and text tell a sticking impact from a rebound",
   CHECK(js["stuck"] == true);
   CHECK(jf["stuck"] == false);
   CHECK(jf["outcome"] == "rebound");
-  CHECK_THAT(jf["restitution"].get<double>(), WithinRel(jf["rebound_speed"].get<double>() / 2.5, 1e-12));
-  CHECK(jf["setup"]["work_of_adhesion"] == s.material.work_of_adhesion);
+  // Without adhesion the record's restitution is the requested e (Marshall's damping fit, docs/physics.md).
+  PairSetup hertz;
+  hertz.model = contact::NormalModel::hertz;
+  hertz.material.work_of_adhesion = 0.0;
+  CHECK_THAT(collision_json(hertz, collide(hertz, 1.0))["restitution"].get<double>(),
+             WithinRel(hertz.material.restitution, 0.02));
+  CHECK(jf["restitution"].get<double>() < hertz.material.restitution);  // adhesion takes energy at 2.5 m/s too
   CHECK_THAT(collision_text(s, slow), Contains("(stuck)"));
   CHECK_THAT(collision_text(s, fast), !Contains("(stuck)"));
   CHECK_THAT(collision_text(s, fast), Contains("sphere-sphere"));
@@ -74,8 +79,8 @@ TEST_CASE("the pull-off record gives F_C = 3/2 pi w R and the measured tension i
   const auto j = pulloff_json(s, r);
   const double R = s.sphere_i.radius / 2.0;
   CHECK_THAT(j["critical_force"].get<double>(), WithinRel(1.5 * contact::pi * s.material.work_of_adhesion * R, 1e-12));
-  CHECK_THAT(j["peak_tension"].get<double>() / j["critical_force"].get<double>(),
-             WithinRel(j["peak_tension_over_fc"].get<double>(), 1e-12));
+  // The JKR pull-off force is F_C: the measured peak tension, in newtons, is 3/2 π ω R.
+  CHECK_THAT(j["peak_tension"].get<double>(), WithinRel(1.5 * contact::pi * s.material.work_of_adhesion * R, 5e-3));
   CHECK_THAT(pulloff_text(s, r), Contains("peak tension / F_C"));
   const std::string csv = pulloff_curve_csv(s, r);
   CHECK_THAT(column_min(csv, "force_over_fc", "retract"), WithinRel(-r.peak_tension_over_fc, 1e-9));

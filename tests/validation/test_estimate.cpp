@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <string>
+#include <unistd.h>
 
 #include "dem/common/error.hpp"
 #include "validation/runner.hpp"
@@ -37,7 +38,7 @@ TEST_CASE("the estimate adds each pair of depositions at the longer of the two",
   const auto quick = validation::estimate({&regimes}, true, record);
   CHECK(quick.recorded == 0);
   CHECK(validation::worth_saying(quick));
-  CHECK_THAT(validation::describe(quick), Contains("4 depositions without a recorded cost"));
+  CHECK_THAT(validation::describe(quick), Contains("no recorded costs for its 4 depositions (no estimate)"));
 }
 
 TEST_CASE("a scene a case lists twice is deposited and estimated once", "[validation][estimate]") {
@@ -66,19 +67,17 @@ TEST_CASE("a case's recorded depositions are found by the next estimate", "[vali
   const validation::Case& regimes = named("regimes");
   const auto scenes = regimes.scenes(false);
   REQUIRE(scenes.size() == 4);
-  validation::CaseResult r;
-  r.name = "regimes";
-  for (std::size_t k = 0; k < scenes.size(); ++k)
-    r.depositions.push_back({workflow::case_key(scenes[k]), 100.0 * static_cast<double>(k + 1)});
-  const auto file = std::filesystem::temp_directory_path() / "adem-test-validation-costs.json";
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("adem-test-validation-costs-" + std::to_string(::getpid()) + ".json");
   std::filesystem::remove(file);
-  validation::record_costs({r}, file);
+  for (std::size_t k = 0; k < scenes.size(); ++k)
+    validation::record_deposition("regimes", scenes[k], 100.0 * static_cast<double>(k + 1), file);
   const workflow::CostRecord back = workflow::read_costs(file);
   std::filesystem::remove(file);
   const auto e = validation::estimate({&regimes}, false, back);
   CHECK(e.recorded == 4);
   CHECK(e.wall_s == 200.0 + 400.0);
-  CHECK(back.cases.at(r.depositions[2].key).plan == "validate");
-  CHECK(back.cases.at(r.depositions[2].key).case_folder == "regimes");
+  CHECK(back.cases.at(workflow::case_key(scenes[2])).plan == "validate");
+  CHECK(back.cases.at(workflow::case_key(scenes[2])).case_folder == "regimes");
   CHECK_THAT(validation::describe(e), Contains("the longest regimes (10 min)"));
 }
