@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <map>
 #include <mutex>
 #include <string>
 
@@ -99,19 +100,18 @@ std::vector<Result> deposit_all(const std::vector<Run>& runs, const Deposited& d
     const std::lock_guard<std::mutex> lock(m);
     if (done) done(cfg, wall_s);
   };
-  const std::vector<scene::SceneConfig> unique = distinct_scenes(scenes_of(runs));
+  const std::vector<scene::SceneConfig> scenes = scenes_of(runs);
+  const std::vector<scene::SceneConfig> unique = distinct_scenes(scenes);
   std::vector<Result> res(unique.size());
   for (std::size_t k = 0; k < unique.size(); k += 2) {
     auto first = std::async(std::launch::async, [&, k] { return deposit(unique[k], one_at_a_time); });
     if (k + 1 < unique.size()) res[k + 1] = deposit(unique[k + 1], one_at_a_time);
     res[k] = first.get();
   }
+  std::map<std::string, std::size_t> index;  // scene key -> its deposition
+  for (std::size_t k = 0; k < unique.size(); ++k) index[workflow::case_key(unique[k])] = k;
   std::vector<Result> out;
-  for (const auto& r : runs) {
-    const std::string key = workflow::case_key(scene_of(r));
-    for (std::size_t k = 0; k < unique.size(); ++k)
-      if (workflow::case_key(unique[k]) == key) out.push_back(res[k]);
-  }
+  for (const auto& cfg : scenes) out.push_back(res[index.at(workflow::case_key(cfg))]);
   return out;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Validation cases on whole depositions: regimes, the Ad collapse, the paper's tables (packing_cases.cpp). Each
 // case runs its depositions (their wall times told to `done`) and checks them; its _scenes function lists the
-// resolved scenes it will deposit, for the estimate before a run (runner.hpp).
+// resolved scenes it will deposit, for the estimate before a run (estimate.hpp).
 #include <vector>
 
 #include "validation/cases.hpp"

@@ -11,6 +11,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "dem/scene/config.hpp"
+#include "validation/estimate.hpp"
 #include "validation/runner.hpp"
 #include "workflow/heartbeat.hpp"
 

@@ -286,4 +286,28 @@ ThresholdResult threshold(const PairSetup& s, ThresholdMode mode, double fractio
   return r;
 }
 
+std::vector<RestitutionRow> restitution_sweep(const PairSetup& s, double v_min, double v_max, int points) {
+  check::positive("v_min", v_min, "m/s");
+  check::in_range("v_max", v_max, v_min, 1e3);
+  if (points < 2) throw InputError("points", "must be >= 2, got " + std::to_string(points));
+  PairSetup plane = s;
+  plane.plane = true;
+  PairSetup hertz = s;
+  hertz.model = contact::NormalModel::hertz;
+  std::vector<RestitutionRow> rows;
+  for (int k = 0; k < points; ++k) {
+    const double v = v_min * std::pow(10.0, std::log10(v_max / v_min) * k / (points - 1));
+    const CollisionResult a = collide(s, v), b = collide(plane, v), c = collide(hertz, v);
+    rows.push_back({v, a.restitution, b.restitution, c.restitution, a.stuck});
+  }
+  return rows;
+}
+
+double largest_sticking_speed(const std::vector<RestitutionRow>& rows) {
+  double v = 0.0;
+  for (const auto& r : rows)
+    if (r.jkr_sphere_stuck) v = r.speed;
+  return v;
+}
+
 }  // namespace adem::twobody

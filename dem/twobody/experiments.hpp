@@ -99,4 +99,15 @@ struct ThresholdResult {
 // torques about n (twisting).
 ThresholdResult threshold(const PairSetup& s, ThresholdMode mode, double fraction, double ramp_periods = 40.0);
 
+// The restitution coefficient against impact speed, JKR sphere–sphere and sphere–plane and the non-adhesive
+// (Hertz) sphere–sphere at the same E, R and e: `points` speeds spaced logarithmically over [v_min, v_max].
+struct RestitutionRow {
+  double speed = 0.0;  // [m/s]
+  double jkr_sphere = 0.0, jkr_plane = 0.0, hertz_sphere = 0.0;
+  bool jkr_sphere_stuck = false;
+};
+std::vector<RestitutionRow> restitution_sweep(const PairSetup& s, double v_min, double v_max, int points);
+// The largest sampled speed at which the JKR sphere–sphere impact stuck (0 if none did).
+double largest_sticking_speed(const std::vector<RestitutionRow>& rows);
+
 }  // namespace adem::twobody

@@ -26,16 +26,7 @@ std::string pulloff_curve_csv(const PairSetup& s, const PulloffResult& r);
 nlohmann::json threshold_json(const PairSetup& s, const ThresholdResult& r, double fraction);
 std::string threshold_text(const ThresholdResult& r);
 
-// The restitution coefficient against impact speed, JKR sphere–sphere and sphere–plane and the non-adhesive
-// (Hertz) sphere–sphere at the same E, R and e: `points` speeds spaced logarithmically over [v_min, v_max].
-struct RestitutionRow {
-  double speed = 0.0;  // [m/s]
-  double jkr_sphere = 0.0, jkr_plane = 0.0, hertz_sphere = 0.0;
-  bool jkr_sphere_stuck = false;
-};
-std::vector<RestitutionRow> restitution_sweep(const PairSetup& s, double v_min, double v_max, int points);
+// The restitution sweep (experiments.hpp) as CSV: speed and the three restitution coefficients.
 std::string restitution_csv(const std::vector<RestitutionRow>& rows);
-// The largest sampled speed at which the JKR sphere–sphere impact stuck (0 if none did).
-double largest_sticking_speed(const std::vector<RestitutionRow>& rows);
 
 }  // namespace adem::twobody

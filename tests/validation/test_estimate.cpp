@@ -1,4 +1,4 @@
-// The estimate of `adem validate` from recorded deposition costs and the record it leaves (validation/runner.hpp):
+// The estimate of `adem validate` from recorded deposition costs and the record it leaves (validation/estimate.hpp):
 // two depositions at a time, each pair as long as its longer run; unrecorded runs named, not guessed.
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "dem/common/error.hpp"
+#include "validation/estimate.hpp"
 #include "validation/runner.hpp"
 #include "workflow/costs.hpp"
 
