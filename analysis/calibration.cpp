@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <nlopt.hpp>
@@ -227,6 +228,7 @@ std::vector<Sample> read_sweep(const fs::path& path, const std::string& label, d
       s.volume_fraction = json_number(row.at("volume_fraction"), "volume_fraction");
       s.coordination = json_number(row.at("coordination_number"), "coordination_number");
       s.seed = row.value("seed", 0LL);
+      s.reading = row.contains("reading") && row.at("reading").is_string() ? row.at("reading").get<std::string>() : "";
       out.push_back(s);
     }
   } else {
@@ -238,7 +240,7 @@ std::vector<Sample> read_sweep(const fs::path& path, const std::string& label, d
       return it == head.end() ? -1 : static_cast<long>(it - head.begin());
     };
     const long cE = col(key_E), ce = col(key_e), cp = col("volume_fraction"), cz = col("coordination_number"),
-               cl = col("label"), cs = col("seed");
+               cl = col("label"), cs = col("seed"), cr = col("reading");
     need(cE >= 0 || fixed_E > 0.0, key_E);
     need(ce >= 0 || fixed_e >= 0.0, key_e);
     need(cp >= 0, "volume_fraction");
@@ -258,6 +260,7 @@ std::vector<Sample> read_sweep(const fs::path& path, const std::string& label, d
       s.volume_fraction = to_number("volume_fraction", at(cp, "volume_fraction"));
       s.coordination = to_number("coordination_number", at(cz, "coordination_number"));
       s.seed = cs >= 0 ? static_cast<long long>(to_number("seed", at(cs, "seed"))) : 0;
+      s.reading = cr >= 0 ? at(cr, "reading") : std::string();
       out.push_back(s);
     }
   }
@@ -331,6 +334,58 @@ nlohmann::json calibration_json(const std::string& sweep, const std::string& lab
                      {"starts", r.starts},
                      {"nlopt_status", r.nlopt_status}};
   return j;
+}
+
+std::vector<Choice> calibrate_choices(const std::vector<Sample>& samples, const Target& t,
+                                      const std::vector<std::string>& only) {
+  std::vector<std::string> present;  // the sweep's readings, first appearance first
+  for (const Sample& x : samples)
+    if (std::find(present.begin(), present.end(), x.reading) == present.end()) present.push_back(x.reading);
+  std::string has;
+  for (const auto& r : present) has.append(has.empty() ? "" : ", ").append(r);
+  const bool none = present.size() == 1 && present.front().empty();
+  for (const auto& r : only) {
+    if (none) throw InputError("readings", "the sweep has no reading column (a plan with [grid] reading = [...] makes one)");
+    if (std::find(present.begin(), present.end(), r) == present.end())
+      throw InputError("readings", "no run of the sweep is under reading '" + r + "' (it has: " + has + ")");
+  }
+  std::vector<Choice> out;
+  for (const auto& r : present) {
+    if (!only.empty() && std::find(only.begin(), only.end(), r) == only.end()) continue;
+    std::vector<Sample> mine;
+    std::copy_if(samples.begin(), samples.end(), std::back_inserter(mine), [&](const Sample& x) { return x.reading == r; });
+    Choice c{r, fit(mine), {}};
+    c.result = calibrate(c.surrogate, t);
+    out.push_back(std::move(c));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Choice& a, const Choice& b) { return a.result.misfit < b.result.misfit; });
+  return out;
+}
+
+nlohmann::json choices_json(const std::vector<Choice>& choices) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const Choice& c : choices)
+    j.push_back({{"reading", c.reading},
+                 {"youngs_modulus", c.result.youngs_modulus},
+                 {"restitution", c.result.restitution},
+                 {"predicted_volume_fraction", c.result.volume_fraction},
+                 {"predicted_coordination_number", c.result.coordination},
+                 {"misfit", c.result.misfit},
+                 {"on_boundary", c.result.on_boundary},
+                 {"runs", c.surrogate.samples},
+                 {"volume_fraction_rms_residual", c.surrogate.phi_rms},
+                 {"coordination_rms_residual", c.surrogate.Z_rms}});
+  return j;
+}
+
+std::string choices_text(const std::vector<Choice>& choices) {
+  using common::printf_string;
+  std::string out = "readings     best first (each its own surrogate and calibrated (E, e)):\n";
+  for (const Choice& c : choices)
+    out += printf_string("  %-26s E = %.4g Pa, e = %.4f -> phi = %.4f, Z = %.4f, chi2 = %.4g%s\n", c.reading.c_str(),
+                         c.result.youngs_modulus, c.result.restitution, c.result.volume_fraction,
+                         c.result.coordination, c.result.misfit, c.result.on_boundary ? " (boundary)" : "");
+  return out;
 }
 
 std::string calibration_text(const std::string& sweep, const Target& t, const Surrogate& s, const Result& r) {

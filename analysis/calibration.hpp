@@ -32,6 +32,7 @@ struct Sample {
   double coordination = 0.0;    // Z
   std::string label;
   long long seed = 0;
+  std::string reading;          // the sweep's discrete choice ([grid] reading), "" without one
 };
 
 // Quadratic in (u = log10 E, e): coefficients c0..c5 of 1, u, e, u², u·e, e².
@@ -81,8 +82,23 @@ nlohmann::json calibration_json(const std::string& sweep, const std::string& lab
 // calibrated (E, e) and what the surrogate predicts there.
 std::string calibration_text(const std::string& sweep, const Target& t, const Surrogate& s, const Result& r);
 
+// Discrete choices (docs/parameters.md, "Readings"): a sweep over named readings ([grid] reading) is calibrated
+// once per reading, each with its own surrogate over (E, e); the choices come best first (smallest χ², ties in the
+// sweep's order). `only` keeps those readings; one that no run of the sweep has, or any when the sweep has no
+// reading column, is an InputError ("readings") naming the readings the sweep has.
+struct Choice {
+  std::string reading;
+  Surrogate surrogate;
+  Result result;
+};
+std::vector<Choice> calibrate_choices(const std::vector<Sample>& samples, const Target& t,
+                                      const std::vector<std::string>& only = {});
+// The choices as calibration.json's "choices" and as the table `adem calibrate` prints (one line each).
+nlohmann::json choices_json(const std::vector<Choice>& choices);
+std::string choices_text(const std::vector<Choice>& choices);
+
 // Reads the runs of a sweep: DIR/summary.json (preferred) or DIR/summary.csv, or the file itself. Columns used:
-// material.youngs_modulus, material.restitution, volume_fraction, coordination_number, label, seed; a key that
+// material.youngs_modulus, material.restitution, volume_fraction, coordination_number, label, seed, reading; a key that
 // does not vary across the plan has no column, so `fixed_E` / `fixed_e` (> 0 / >= 0) supply it. Rows whose label
 // is not `label` are dropped when `label` is not empty. Throws InputError ("summary") on a missing file or column.
 std::vector<Sample> read_sweep(const std::filesystem::path& path, const std::string& label = "", double fixed_E = 0.0,

@@ -25,6 +25,8 @@
 #include "analysis/readers.hpp"
 #include "analysis/report.hpp"
 #include "dem/common/error.hpp"
+#include "dem/common/format.hpp"
+#include "dem/contact/material.hpp"
 #include "dem/io/atomic_file.hpp"
 #include "workflow/costs.hpp"
 #include "workflow/gnuplot.hpp"
@@ -69,6 +71,8 @@ struct Context {
   bool quick = false;
   int jobs = 1;
   double min_ad = 0.0;  // cases with Ad below this are left out (0: none)
+  workflow::PlanSettings settings;  // --profile, --set
+  workflow::Profile profile;        // the figures' profile (the plans folder's paper-profile.toml, or --profile)
   std::map<std::string, std::pair<workflow::SweepPlan, fs::path>> ran;  // plan name → (plan, its run folder)
   std::map<std::string, std::vector<std::string>> plan_notes;  // plan name → what --min-ad left out, the ΔU check
   workflow::CostRecord costs;  // the recorded costs of cases (PLANS/costs.json), for the estimate before each plan
@@ -81,7 +85,7 @@ struct Context {
 
   // A plan as the figures run it: its cases above --min-ad (and how many it had).
   std::pair<workflow::SweepPlan, std::size_t> load(const std::string& name) const {
-    workflow::SweepPlan p = workflow::load_plan(plans / (name + ".toml"), quick);
+    workflow::SweepPlan p = workflow::load_plan(plans / (name + ".toml"), quick, settings);
     const std::size_t planned = p.cases.size();
     std::erase_if(p.cases, [&](const workflow::SweepCase& c) { return case_ad(c) < min_ad; });
     return {std::move(p), planned};
@@ -779,15 +783,26 @@ void fig_table1(Context& cx, const fs::path& dir) {
   plot(cx, dir / "table1.png", gp.str());
 }
 
-// Fig. 10: the two-particle equilibrium diagram (adem equilibrium diagram, same defaults).
-void fig_equilibrium(Context&, const fs::path& dir) {
+// Fig. 10: the two-particle equilibrium diagram (adem equilibrium diagram with its defaults) in the material of the
+// figures' profile and --set: under a reading with a fixed ξ_crit length its rolling lines are one per size, as the
+// paper's Fig. 10 draws them (docs/equilibrium.md).
+void fig_equilibrium(Context& cx, const fs::path& dir) {
+  scene::SceneConfig cfg;
+  for (const auto& [k, v] : cx.profile.keys) scene::apply_override(cfg, k + "=" + v);
+  for (const auto& a : cx.settings.sets) scene::apply_override(cfg, a);
   // This very binary through /proc/<our pid>/exe (we wait for the shell, so it stays valid): it runs even when
   // the file on disk has been rebuilt or deleted since we started (as in the sweep runner).
   const std::string exe = "/proc/" + std::to_string(::getpid()) + "/exe";
-  const std::string cmd = "'" + exe + "' equilibrium diagram --out '" + dir.string() + "' > '" +
-                          (dir / "equilibrium.log").string() + "' 2>&1";
+  std::string cmd = "'" + exe + "' equilibrium diagram --out '" + dir.string() + "'";
+  for (const contact::MaterialField& f : contact::material_fields)
+    cmd.append(" ").append(common::option_name(f.name)).append(" ").append(common::printf_string("%.17g", cfg.material.*f.member));
+  cmd.append(" > '").append((dir / "equilibrium.log").string()).append("' 2>&1");
   if (std::system(cmd.c_str()) != 0)
     throw std::runtime_error("the equilibrium diagram failed (see " + (dir / "equilibrium.log").string() + ")");
+  const double xi = cfg.material.critical_rolling_length;
+  cx.notes.push_back(xi > 0.0 ? "the rolling yield xi_crit = " + fmt_g(xi) + " m for every size: one rolling line per size"
+                              : "the rolling yield xi_crit = " + fmt_g(cfg.material.critical_rolling_angle) +
+                                    " R: one rolling line for every size in F/F_C");
 }
 
 struct Figure {
@@ -842,6 +857,18 @@ json make(const Options& o) {
   cx.quick = o.quick;
   cx.min_ad = o.min_ad;
   cx.jobs = o.jobs;
+  cx.settings = {o.profile, o.sets};
+  {  // every --set names a scene key and a value in its range, before anything runs
+    scene::SceneConfig cfg;
+    for (const auto& a : o.sets) scene::apply_override(cfg, a);
+    scene::resolve(cfg);
+  }
+  // The figures' profile: the one the figure plans name (the plans folder's paper-profile.toml), or --profile; a
+  // plan naming another is said below.
+  {
+    const fs::path named = cx.plans / paper_profile_file;
+    cx.profile = workflow::choose_profile(o.profile, fs::exists(named) ? named : fs::path());
+  }
   cx.costs = workflow::read_costs(cx.plans / "costs.json");
   // The folder's index: the figures made now replace their entries, the others stay as an earlier run into the
   // same folder left them (each entry says with which --quick and --min-ad it was made, and what was left out).
@@ -856,8 +883,15 @@ json make(const Options& o) {
           entries[e["figure"].get<std::string>()] = e;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  // What every figure's phi and Z are (docs/reproduction.md, "The protocol" and "Which reading of the slab").
+  // What every figure's phi and Z are (docs/reproduction.md, "The protocol" and "Which reading of the slab"), and
+  // the readings of the model they run under (docs/reproduction.md, "The profile").
   std::printf("%s\n", caption().c_str());
+  std::printf("profile: %s\n", workflow::describe(cx.profile).c_str());
+  if (!o.sets.empty()) {
+    std::string all;
+    for (const auto& a : o.sets) all.append(" ").append(a);
+    std::printf("set in every case:%s\n", all.c_str());
+  }
   // The estimate of the whole command: every plan the chosen figures run, one after another (docs/sweeps.md,
   // "Estimates"); each plan prints its own again when it starts.
   {
@@ -870,6 +904,8 @@ json make(const Options& o) {
     std::vector<workflow::Estimate> parts;
     for (const auto& n : names) {
       loaded.push_back(cx.load(n).first);
+      if (workflow::describe(loaded.back().profile) != workflow::describe(cx.profile))
+        std::printf("  plan %s: profile %s\n", n.c_str(), workflow::describe(loaded.back().profile).c_str());
       std::vector<const workflow::SweepCase*> todo;
       for (const auto* c : Context::run_order(loaded.back()))
         if (!workflow::case_finished(cx.plan_dir(n), *c)) todo.push_back(c);
@@ -906,7 +942,8 @@ json make(const Options& o) {
     entries[f->name] = {
         {"figure", f->name},  {"what", f->what}, {"dir", f->name},
         {"files", files},     {"seconds", s},    {"quick", o.quick},
-        {"min_ad", o.min_ad}, {"notes", notes},  {"reading", analysis::to_string(analysis::figure_reading)}};
+        {"min_ad", o.min_ad}, {"notes", notes},  {"reading", analysis::to_string(analysis::figure_reading)},
+        {"profile", workflow::to_json(cx.profile)}, {"sets", o.sets}};
     std::printf("   -> %s/ (%.1f s)\n", dir.c_str(), s);
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -14,6 +14,7 @@
 #include "dem/common/error.hpp"
 #include "dem/io/atomic_file.hpp"
 #include "dem/io/input_file.hpp"
+#include "workflow/toml_keys.hpp"
 
 namespace adem::workflow {
 
@@ -28,42 +29,6 @@ constexpr const char* reading_columns[] = {
     "volume_fraction_bulk_error", "coordination_number_top", "coordination_number_surface",
     "coordination_number_equivalent", "coordination_number_bulk", "top_zone_over_d"};
 
-
-std::string shortest(double x) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, res.ptr);
-}
-
-// A plan value as TOML text for scene::apply_override.
-std::string toml_text(const toml::node& v, const std::string& key) {
-  if (const auto* i = v.as_integer()) return std::to_string(i->get());
-  if (const auto* d = v.as_floating_point()) {
-    std::string s = shortest(d->get());
-    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-    return s;
-  }
-  if (const auto* b = v.as_boolean()) return b->get() ? "true" : "false";
-  if (const auto* s = v.as_string()) {
-    if (s->get().find('"') != std::string::npos) throw InputError(key, "a string value may not contain '\"'");
-    return '"' + s->get() + '"';
-  }
-  throw InputError(key, "must be a number, a boolean or a string");
-}
-
-// Flattens a TOML table into (dotted key, value text); nested tables and quoted dotted keys are both accepted.
-void flatten(const toml::table& t, const std::string& prefix, const std::string& where,
-             std::vector<std::pair<std::string, std::string>>& out, const std::set<std::string>& reserved) {
-  for (const auto& [name, node] : t) {
-    const std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
-    if (prefix.empty() && reserved.count(key)) continue;
-    if (const auto* sub = node.as_table()) {
-      flatten(*sub, key, where, out, reserved);
-      continue;
-    }
-    out.emplace_back(key, toml_text(node, where + "." + key));
-  }
-}
 
 struct GridAxis {
   std::string key;
@@ -144,6 +109,10 @@ bool case_finished(const fs::path& out, const SweepCase& c) {
   return true;
 }
 
+std::string case_value(const SweepCase& c, const std::string& key) {
+  return key == reading_key ? c.reading : config_value(c.config, key);
+}
+
 std::string config_value(const scene::SceneConfig& cfg, const std::string& key) {
   const nlohmann::json j = scene::to_json(cfg);
   const auto dot = key.find('.');
@@ -157,16 +126,9 @@ std::string config_value(const scene::SceneConfig& cfg, const std::string& key) 
   return v.dump();
 }
 
-SweepPlan load_plan(const fs::path& file, bool quick) {
+SweepPlan load_plan(const fs::path& file, bool quick, const PlanSettings& settings) {
   io::require_file("plan", file, "the plan file");
-  toml::table t;
-  try {
-    t = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << file.string() << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
-    throw InputError("plan", msg.str());
-  }
+  const toml::table t = parse_toml_file("plan", file.string());
   for (const auto& [name, node] : t) {
     const std::string k(name.str());
     if (k != "plan" && k != "base" && k != "case" && k != "grid" && k != "quick" && k != "regime")
@@ -174,11 +136,17 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
   }
   SweepPlan plan;
   std::vector<std::int64_t> seeds{1};
+  fs::path profile_file;  // [plan] profile, beside the plan
   if (const auto* p = t["plan"].as_table()) {
     for (const auto& [name, node] : *p) {
       const std::string k(name.str());
-      if (k != "name" && k != "description" && k != "seeds" && k != "stream_below_ad")
-        throw InputError("plan." + k, "unknown key (allowed: name, description, seeds, stream_below_ad)");
+      if (k != "name" && k != "description" && k != "seeds" && k != "stream_below_ad" && k != "profile")
+        throw InputError("plan." + k, "unknown key (allowed: name, description, seeds, stream_below_ad, profile)");
+    }
+    if ((*p).contains("profile")) {
+      const auto named = (*p)["profile"].value<std::string>();
+      if (!named || named->empty()) throw InputError("plan.profile", "must be the name of a profile file beside the plan");
+      profile_file = file.parent_path() / *named;
     }
     if ((*p).contains("stream_below_ad")) {
       const auto v = (*p)["stream_below_ad"].value<double>();
@@ -201,6 +169,14 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
     }
   } else {
     plan.name = file.stem().string();
+  }
+
+  plan.profile = choose_profile(settings.profile, profile_file);
+  KeyValues sets;  // --set: every case, over the plan's own keys
+  for (const std::string& a : settings.sets) {
+    const auto eq = a.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError("set", "'" + a + "' is not key=value");
+    sets.emplace_back(a.substr(0, eq), a.substr(eq + 1));
   }
 
   const toml::table* q = t["quick"].as_table();
@@ -321,9 +297,25 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
         c.label = spec.label;
         c.seed = seed;
         c.adhesion_target = spec.ad;
-        c.overrides = base;
+        // The profile's keys under the plan's, --set over them (docs/sweeps.md, "Profiles").
+        c.overrides = plan.profile.keys;
+        const auto from_profile = static_cast<std::ptrdiff_t>(c.overrides.size());
+        c.overrides.insert(c.overrides.end(), base.begin(), base.end());
         c.overrides.insert(c.overrides.end(), spec.overrides.begin(), spec.overrides.end());
-        for (std::size_t a = 0; a < axes.size(); ++a) c.overrides.emplace_back(axes[a].key, axes[a].values[at[a]]);
+        for (std::size_t a = 0; a < axes.size(); ++a) {
+          if (axes[a].key != reading_key) {
+            c.overrides.emplace_back(axes[a].key, axes[a].values[at[a]]);
+            continue;
+          }
+          // [grid] reading = ["rolling-reduced-radius", ...]: a discrete axis of named readings, each its keys.
+          const std::string& quoted = axes[a].values[at[a]];
+          if (quoted.size() < 2 || quoted.front() != '"')
+            throw InputError("grid.reading", "must be an array of reading names (" + reading_names() + ")");
+          c.reading = reading(quoted.substr(1, quoted.size() - 2), "grid.reading").name;
+          const KeyValues& keys = workflow::reading(c.reading, "grid.reading").keys;
+          c.overrides.insert(c.overrides.end(), keys.begin(), keys.end());
+        }
+        c.overrides.insert(c.overrides.end(), sets.begin(), sets.end());
         c.overrides.emplace_back("run.seed", std::to_string(seed));
         for (const auto& [k, v] : c.overrides) scene::apply_override(c.config, k + "=" + v);
         if (const auto box = quick_box ? quick_box : spec.box ? spec.box : base_box) {
@@ -341,14 +333,16 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
           c.overrides.emplace_back("deposition.velocity", shortest(c.config.deposition.velocity));
         }
         // The protocol by regime (docs/reproduction.md, "The protocol"; docs/sweeps.md, "Regimes"): below a
-        // regime's Ad its keys apply, except those the case names itself (base, case or grid). The Ad is the case's
+        // regime's Ad its keys apply, except those the case names itself (base, case, grid or --set; a profile's keys
+        // give way to a regime's). The Ad is the case's
         // own, before any regime key (none of them may change it).
         const double ad = scene::adhesion_parameter(c.config);
         const std::size_t named = c.overrides.size();
         for (const SweepRegime& regime : plan.regimes) {
           if (!(ad < regime.below_ad)) continue;
           for (const auto& [k, v] : regime.overrides) {
-            const bool names_key = std::any_of(c.overrides.begin(), c.overrides.begin() + static_cast<std::ptrdiff_t>(named),
+            const bool names_key = std::any_of(c.overrides.begin() + from_profile,
+                                               c.overrides.begin() + static_cast<std::ptrdiff_t>(named),
                                                [&](const auto& kv) { return kv.first == k; });
             if (names_key) continue;
             scene::apply_override(c.config, k + "=" + v);
@@ -370,6 +364,8 @@ SweepPlan load_plan(const fs::path& file, bool quick) {
   // Columns: keys in their first-seen order whose value differs somewhere (a key set only in some cases varies
   // against the default too).
   std::set<std::string> added;
+  if (std::any_of(plan.cases.begin(), plan.cases.end(), [](const SweepCase& c) { return !c.reading.empty(); }))
+    plan.varied_keys.push_back(reading_key);
   for (const auto& c : plan.cases)
     for (const auto& [k, v] : c.overrides) {
       if (k == "run.seed" || added.count(k)) continue;
@@ -400,7 +396,7 @@ nlohmann::json merge_rows(const SweepPlan& plan, const fs::path& out, std::vecto
     r["index"] = c.index;
     r["label"] = c.label;
     r["seed"] = c.seed;
-    for (const auto& k : plan.varied_keys) r[k] = config_value(c.config, k);
+    for (const auto& k : plan.varied_keys) r[k] = case_value(c, k);
     if (c.adhesion_target) r["adhesion_target"] = *c.adhesion_target;
     for (const char* k : {"adhesion_parameter", "volume_fraction", "coordination_number", "coordination_variance",
                           "coordination_force_bearing", "converged", "wall_time_s", "steps"})

@@ -6,13 +6,16 @@
 //           stream_below_ad = 1                         cases with Ad below it release as a stream (unless they set
 //                                                       deposition.mode themselves): [[regime]] below_ad = 1,
 //                                                       "deposition.mode" = "stream"
+//           profile = "paper-profile.toml"              the profile (workflow/profile.hpp) beside the plan: its keys
+//                                                       under every case's
 //   [[regime]] below_ad = X, scene keys                 set in every case with Ad below X that does not set them
 //                                                       itself (several regimes: in order)
 //   [base]  scene keys for every case                   dotted names as in `adem deposit --set`
 //   [[case]] label = "a", key overrides, and optionally adhesion_parameter = Ad: the release speed then follows
 //            from Ad = ω / (2 ρ_p U0² R), R = r_p / 2 (docs/physics.md):  U0 = sqrt(ω / (2 ρ_p R Ad))
 //            box_in_radii = k (in [base], a case or [quick]): the box side L = k r_p of each case
-//   [grid]  key = [values, ...]                         cartesian product applied to every case
+//   [grid]  key = [values, ...]                         cartesian product applied to every case; reading = ["name",
+//                                                       ...] is a discrete axis of named readings (profile.hpp)
 //   [quick] seeds, base, grid                           the reduced variant (--quick): its seeds replace the
 //            plan's, its base keys are added after [base], its grid axes replace or extend [grid]
 //
@@ -29,6 +32,7 @@
 #include <vector>
 
 #include "dem/scene/config.hpp"
+#include "workflow/profile.hpp"
 
 namespace adem::workflow {
 
@@ -57,6 +61,7 @@ struct SweepCase {
   std::string label;
   std::int64_t seed = 1;
   std::optional<double> adhesion_target;                     // Ad the case was built for, if any
+  std::string reading;                                       // its [grid] reading, if the plan has that axis
   std::vector<std::pair<std::string, std::string>> overrides;  // key, TOML value (base, case, grid, in order)
   scene::SceneConfig config;                                 // resolved
 };
@@ -64,13 +69,21 @@ struct SweepCase {
 struct SweepPlan {
   std::string name;
   std::string description;
+  Profile profile;                        // the plan's (or the one PlanSettings chose); none() without one
   std::vector<SweepRegime> regimes;       // [plan] stream_below_ad first, then the [[regime]] tables, in order
   std::vector<std::string> varied_keys;  // keys whose value differs between cases (the table's columns)
   std::vector<SweepCase> cases;
 };
 
+// How a plan is read beside its file: the profile in place of the plan's ("" keeps it, "none" drops it, else a
+// profile file) and scene keys set in every case over the plan's own ("key=value", as `adem deposit --set`).
+struct PlanSettings {
+  std::string profile;
+  std::vector<std::string> sets;
+};
+
 // Reads and expands a plan. Throws InputError naming the plan key (or the scene key) on bad input.
-SweepPlan load_plan(const std::filesystem::path& file, bool quick = false);
+SweepPlan load_plan(const std::filesystem::path& file, bool quick = false, const PlanSettings& settings = {});
 
 // "0007": the case's folder under OUT/cases/.
 std::string case_folder(int index);
@@ -85,6 +98,9 @@ bool case_finished(const std::filesystem::path& out, const SweepCase& c);
 
 // The value of a scene key in a resolved config, formatted as in the summary table.
 std::string config_value(const scene::SceneConfig& cfg, const std::string& key);
+// The same for a case, where the key may also be reading_key (the case's [grid] reading).
+inline constexpr const char* reading_key = "reading";
+std::string case_value(const SweepCase& c, const std::string& key);
 
 // One row per case from the cases' summary.json files, in index order: index, label, seed, the varied keys,
 // the structure and the cost. Unfinished cases are left out; `missing` receives their indices.

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "dem/common/format.hpp"
 #include "dem/io/atomic_file.hpp"
 
 namespace adem::cli {
@@ -17,7 +18,7 @@ void add_pair_options(CLI::App& cmd, PairOptions& o) {
   cmd.add_option("--density-2", s.sphere_j.density, "Density of the second sphere [kg/m^3] (default: --density)");
   cmd.add_flag("--plane", s.plane, "Sphere against the plane z = 0 (same material) instead of two spheres");
   for (const contact::MaterialField& f : contact::material_fields)  // the material's one list (material.hpp)
-    cmd.add_option(option_name(f.name), m.*f.member, f.help)->capture_default_str();
+    cmd.add_option(common::option_name(f.name), m.*f.member, f.help)->capture_default_str();
   cmd.add_option("--time-step-fraction", s.time_step_fraction, "dt = fraction * shortest contact period")
       ->capture_default_str();
   s.sphere_j.radius = 0.0;   // 0 = same as sphere i
@@ -40,14 +41,6 @@ std::string default_plans_dir() {
   std::error_code ec;
   const fs::path installed = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share" / "adem" / "plans";
   return !ec && fs::is_directory(installed) ? installed.string() : source.string();
-}
-
-std::string option_name(const std::string& key) {
-  const auto dot = key.rfind('.');
-  std::string name = dot == std::string::npos ? key : key.substr(dot + 1);
-  for (char& c : name)
-    if (c == '_') c = '-';
-  return "--" + name;
 }
 
 void emit_json(const nlohmann::json& j, const std::string& path, bool to_stdout) {

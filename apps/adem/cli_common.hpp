@@ -19,9 +19,6 @@ void add_pair_options(CLI::App& cmd, PairOptions& o);
 // Resolves the model name and validates everything (InputError on bad input).
 twobody::PairSetup resolve(const PairOptions& o);
 
-// "material.youngs_modulus" -> "--youngs-modulus"; "particle.radius_2" -> "--radius-2".
-std::string option_name(const std::string& key);
-
 // The sweep plans behind the figures: the source tree's validation/plans, or, for an installed adem whose source
 // tree is gone, <prefix>/share/adem/plans beside <prefix>/bin/adem (cmake --install).
 std::string default_plans_dir();

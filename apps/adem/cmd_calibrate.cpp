@@ -1,4 +1,5 @@
-// adem calibrate: choose the parameters the paper does not state (E, e) from a sweep so that the deposition
+// adem calibrate: choose the parameters the paper does not state (E, e), and with a sweep over readings the reading
+// too (one calibration per reading, the best chosen), from a sweep so that the deposition
 // reproduces a target packing (default: the paper's Table 1 row 1, φ = 0.155, Z = 2.24), and with --verify
 // predict the held-out rows of Table 1 and the cases of Table 3 at the calibrated (E, e) (docs/parameters.md).
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "dem/io/atomic_file.hpp"
 #include "figures/calibration_plots.hpp"
 #include "validation/held_out.hpp"
+#include "workflow/profile.hpp"
 
 namespace adem::cli {
 
@@ -39,6 +41,7 @@ struct CalibrateOptions {
   std::vector<std::string> cases;  // --verify: the labels to run (empty: all seven)
   std::int64_t count = 1000;
   std::vector<std::string> sets;
+  std::vector<std::string> readings;  // the discrete choices to calibrate over (empty: every reading of the sweep)
   bool quiet = false;
   bool sensitivity = false;
   double reference_E = contact::Material{}.youngs_modulus;
@@ -64,22 +67,34 @@ void run_calibrate(const CalibrateOptions& o) {
     run_sensitivity(o);
     return;
   }
+  for (const auto& name : o.readings) workflow::reading(name, "readings");  // names adem knows
   const auto samples = cal::read_sweep(o.sweep, o.label, o.fixed_E, o.fixed_e);
-  const cal::Surrogate sur = cal::fit(samples);
-  const cal::Result r = cal::calibrate(sur, o.target);
-  // The verification's options and scenes checked before anything runs or is written.
+  const std::vector<cal::Choice> choices = cal::calibrate_choices(samples, o.target, o.readings);
+  const cal::Choice& best = choices.front();
+  const cal::Surrogate& sur = best.surrogate;
+  const cal::Result& r = best.result;
+  // The verification's options and scenes checked before anything runs or is written; its runs are under the best
+  // reading (its keys before --set).
   validation::HeldOutOptions ho;
   ho.plans = o.plans;
   ho.cases = o.cases;
   ho.seeds = o.seeds;
   ho.count = o.count;
-  ho.sets = o.sets;
+  if (!best.reading.empty())
+    for (const auto& [k, v] : workflow::reading(best.reading, "readings").keys) ho.sets.push_back(k + "=" + v);
+  ho.sets.insert(ho.sets.end(), o.sets.begin(), o.sets.end());
   if (!o.out.empty()) ho.out = o.out;
   std::optional<validation::HeldOut> verify;
   if (o.verify) verify.emplace(ho, r, io::Provenance{ADEM_VERSION, ADEM_GIT_REVISION});
 
   nlohmann::json j = cal::calibration_json(o.sweep, o.label, o.target, sur, r);
   j["version"] = ADEM_VERSION;
+  if (!best.reading.empty()) {
+    j["reading"] = best.reading;
+    j["choices"] = cal::choices_json(choices);
+    std::cout << cal::choices_text(choices);
+    std::printf("best reading %s\n", best.reading.c_str());
+  }
   std::cout << cal::calibration_text(o.sweep, o.target, sur, r);
 
   if (o.verify) {
@@ -117,6 +132,10 @@ void register_calibrate(CLI::App& app) {
       ->delimiter(',');
   c->add_option("--count", o->count, "N of the verification runs (default 1000)");
   c->add_option("--set", o->sets, "Scene key override for the verification runs (repeatable)");
+  c->add_option("--readings", o->readings,
+                "Calibrate over only these readings of a sweep with [grid] reading (default: all it has; names: " +
+                    workflow::reading_names() + ")")
+      ->delimiter(',');
   c->add_option("--plans", o->plans,
                 "Folder of the sweep plans: --verify runs table3.toml's scenes (default: the source tree's "
                 "validation/plans)");

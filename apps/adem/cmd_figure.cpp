@@ -43,6 +43,10 @@ void register_figure(CLI::App& app) {
   c->add_option("--plans", o->plans, "Folder of the sweep plans (default: the source tree's validation/plans)");
   c->add_option("--jobs", o->jobs, "Depositions run at once (0 = one per core)");
   c->add_option("--min-ad", o->run.min_ad, "Leave out the cases below this Ad (partial figures; default 0: all)");
+  c->add_option("--profile", o->run.profile,
+                "Profile of the paper's readings the plans run under (default: the plans' paper-profile.toml; a file, "
+                "or none: the built-in defaults, DESIGN's literal reading)");
+  c->add_option("--set", o->run.sets, "key=value set in every case over the plans' keys (repeatable)");
   c->add_flag("--list", o->list, "List the figures");
   c->callback([o] { run_figure(*o); });
 }

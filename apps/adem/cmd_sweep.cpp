@@ -45,6 +45,7 @@ struct SweepOptions {
   bool partial = false;
   bool quick = false;
   std::string record_costs;
+  workflow::PlanSettings settings;  // --profile, --set
 };
 
 // The costs of the folder's finished cases to OUT/costs.json, and with --record-costs into that file too
@@ -56,15 +57,16 @@ void record(const workflow::SweepPlan& plan, const fs::path& out, const std::str
 
 void run_sweep(const SweepOptions& o) {
   if (o.plan.empty()) throw InputError("plan", "is required (a sweep plan, e.g. validation/plans/smoke.toml)");
-  const workflow::SweepPlan plan = workflow::load_plan(o.plan, o.quick);
+  const workflow::SweepPlan plan = workflow::load_plan(o.plan, o.quick, o.settings);
   const int total = static_cast<int>(plan.cases.size());
   if (o.list) {
     std::printf("plan %s: %d cases%s%s\n", plan.name.c_str(), total, plan.description.empty() ? "" : " — ",
                 plan.description.c_str());
+    std::printf("profile: %s\n", workflow::describe(plan.profile).c_str());
     for (const auto& c : plan.cases) {
       std::printf("%s %-8s seed %-4lld", workflow::case_folder(c.index).c_str(), c.label.c_str(),
                   static_cast<long long>(c.seed));
-      for (const auto& k : plan.varied_keys) std::printf(" %s=%s", k.c_str(), workflow::config_value(c.config, k).c_str());
+      for (const auto& k : plan.varied_keys) std::printf(" %s=%s", k.c_str(), workflow::case_value(c, k).c_str());
       std::printf("\n");
     }
     return;
@@ -93,6 +95,13 @@ void run_sweep(const SweepOptions& o) {
     std::ostringstream text;
     text << plan_in.rdbuf();
     io::write_text_atomically(out / "plan.toml", text.str());
+    if (!plan.profile.none()) {  // the readings the cases ran under, beside the plan (their case.toml hold them too)
+      std::ifstream profile_in(plan.profile.file);
+      std::ostringstream profile_text;
+      profile_text << profile_in.rdbuf();
+      io::write_text_atomically(out / "profile.toml", profile_text.str());
+    }
+    if (!o.merge) std::printf("profile: %s\n", workflow::describe(plan.profile).c_str());
   }
 
   if (o.partial) {  // --merge --partial: the table of what is finished so far, under its own name
@@ -136,6 +145,10 @@ void register_sweep(CLI::App& app) {
   c->add_option("--case-index", o->case_index, "Run only this case (scheduler job arrays)");
   c->add_flag("--list", o->list, "List the expanded cases and exit");
   c->add_flag("--quick", o->quick, "The plan's reduced variant (its [quick] table)");
+  c->add_option("--profile", o->settings.profile,
+                "Profile of readings under the plan's keys, replacing the plan's [plan] profile (a file, or none: the "
+                "built-in defaults; docs/sweeps.md)");
+  c->add_option("--set", o->settings.sets, "key=value set in every case over the plan's keys (repeatable)");
   CLI::Option* merge = c->add_flag("--merge", o->merge, "Only merge the finished cases into the summary (no runs)");
   c->add_flag("--partial", o->partial,
               "With --merge: write the cases finished so far to summary-partial.{csv,json} (whatever is missing)")

@@ -10,6 +10,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "dem/common/error.hpp"
+#include "dem/common/format.hpp"
 #include "dem/common/spelling.hpp"
 
 int main(int argc, char** argv) {
@@ -53,7 +54,7 @@ int main(int argc, char** argv) {
     for (const auto* sub : app.get_subcommands())
       options = options || sub->get_name() == "contact" || sub->get_name() == "equilibrium" || sub->get_name() == "demo";
     const bool scene_key = e.key().find('.') != std::string::npos && !options;
-    const std::string key = e.key().empty() ? "" : (scene_key ? e.key() : adem::cli::option_name(e.key())) + ": ";
+    const std::string key = e.key().empty() ? "" : (scene_key ? e.key() : adem::common::option_name(e.key())) + ": ";
     std::cerr << "adem: error: " << key << e.detail() << "\n";
     return 2;
   } catch (const adem::NumericalError& e) {

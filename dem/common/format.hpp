@@ -1,5 +1,6 @@
 #pragma once
-// printf into a std::string, for the text reports the libraries return to the commands that print them.
+// printf into a std::string, for the text reports the libraries return to the commands that print them; the
+// command-line option of a key.
 #include <cstdarg>
 #include <cstdio>
 #include <string>
@@ -17,6 +18,16 @@ namespace adem::common {
   if (n > 0) std::vsnprintf(s.data(), s.size() + 1, fmt, again);
   va_end(again);
   return s;
+}
+
+// "material.youngs_modulus" -> "--youngs-modulus"; "particle.radius_2" -> "--radius-2" (the two-body commands'
+// options are the material's keys).
+inline std::string option_name(const std::string& key) {
+  const auto dot = key.rfind('.');
+  std::string name = dot == std::string::npos ? key : key.substr(dot + 1);
+  for (char& c : name)
+    if (c == '_') c = '-';
+  return "--" + name;
 }
 
 }  // namespace adem::common

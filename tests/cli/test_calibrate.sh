@@ -91,5 +91,40 @@ else
     || ko "missing plans: $(cat "$work/noplans.err")"
 fi
 
+# Discrete choices: a sweep over two readings (the grid above under rolling-reduced-radius, where the target
+# phi = 0.155, Z = 2.24 lies outside the surrogate's range, and shifted by -0.04 in phi and -0.1 in Z under
+# rolling-particle-radius, where it lies inside): one calibration each, the reachable reading best, and --verify
+# runs under it.
+choice="$work/choices.csv"
+{
+  echo "material.youngs_modulus,material.restitution,seed,reading,volume_fraction,coordination_number"
+  for u in 7 8 9; do for e in 0.3 0.5 0.7; do
+    awk -v u=$u -v e=$e 'BEGIN { p = 0.1 + 0.01 * u + 0.02 * e; z = 2.0 + 0.05 * u - 0.1 * e;
+      printf "1e%d,%s,1,rolling-reduced-radius,%.4f,%.4f\n", u, e, p, z;
+      printf "1e%d,%s,1,rolling-particle-radius,%.4f,%.4f\n", u, e, p - 0.04, z - 0.1 }'
+  done; done
+} > "$choice"
+"$adem" calibrate --sweep "$choice" --verify --cases b --count 3 --seeds 1 --out "$work/choice" > "$work/choice.log" 2>&1 \
+  || ko "calibrate over readings failed: $(tail -3 "$work/choice.log")"
+grep -q "^best reading rolling-particle-radius" "$work/choice.log" && [ "$(grep -c '^  rolling-' "$work/choice.log")" = 2 ] && ok \
+  || ko "the reachable reading is not the best: $(cat "$work/choice.log")"
+grep -q '"reading": "rolling-particle-radius"' "$work/choice/calibration.json" && grep -q '"choices"' "$work/choice/calibration.json" \
+  && ok || ko "calibration.json does not record the choices"
+grep -q '"critical_rolling_angle": 0.02' "$work/choice/verify/b-seed1/summary.json" && ok \
+  || ko "--verify did not run under the best reading: $(grep -o '"critical_rolling_angle": [0-9.e-]*' "$work/choice/verify/b-seed1/summary.json")"
+"$adem" calibrate --sweep "$choice" --readings rolling-reduced-radius --out "$work/one" > "$work/one.log" 2>&1 \
+  && grep -q "^best reading rolling-reduced-radius" "$work/one.log" && [ "$(grep -c '^  rolling-' "$work/one.log")" = 1 ] && ok \
+  || ko "--readings did not restrict the choice: $(cat "$work/one.log")"
+# Bad choices: one error line naming --readings (and the allowed names), nothing written.
+for bad in "$choice:rolling-diameter:unknown reading 'rolling-diameter' (one of: rolling-reduced-radius" \
+           "$choice:rolling-length-5nm:no run of the sweep is under reading 'rolling-length-5nm' (it has: rolling-reduced-radius, rolling-particle-radius)" \
+           "$grid:rolling-reduced-radius:the sweep has no reading column"; do
+  file="${bad%%:*}"; rest="${bad#*:}"; name="${rest%%:*}"; want="${rest#*:}"
+  rm -rf "$work/badr"
+  if "$adem" calibrate --sweep "$file" --readings "$name" --out "$work/badr" > /dev/null 2> "$work/badr.err"; then ko "--readings $name accepted"
+  else [ "$(wc -l < "$work/badr.err")" = 1 ] && grep -q -- "--readings" "$work/badr.err" && grep -qF "$want" "$work/badr.err" \
+       && [ ! -e "$work/badr" ] && ok || ko "--readings $name: $(cat "$work/badr.err")"; fi
+done
+
 echo "calibrate contracts: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -78,5 +78,27 @@ fi
 # The figures say which reading and protocol made them.
 grep -q "φ, Z: the surface reading" "$work/log" && grep -q '"reading": "surface"' "$work/f/figures.json" && ok \
   || ko "the reading is not announced"
+# The profile: announced, recorded in the index, and under it the stand-in Table 3 ran at theta_crit = 0.02.
+grep -q "^profile: stand-in (.*paper-profile.toml): rolling-particle-radius" "$work/log" && ok || ko "the profile is not announced: $(grep profile "$work/log")"
+grep -q '"rolling-particle-radius"' "$work/f/figures.json" && ok || ko "figures.json does not record the profile"
+grep -q 'critical_rolling_angle = 0.02' "$work/f/runs/table3/cases/0000/case.toml" && ok || ko "table3 did not run under the profile"
+# Fig. 10 under a fixed rolling length: one rolling line per size (the paper's Fig. 10), and the figure says so;
+# under the profile's theta_crit r_p one line for every size.
+printf '[profile]\nreadings = ["rolling-length-50nm"]\n' > "$work/length.toml"
+"$adem" figure equilibrium --profile "$work/length.toml" --plans "$plans" --out "$work/e" > "$work/log6" 2>&1 || ko "figure equilibrium --profile failed: $(tail -2 "$work/log6")"
+grep -q "one rolling line per size" "$work/log6" && grep -q "one rolling line for every size" "$work/log" && ok \
+  || ko "the equilibrium figure does not say which rolling lines it draws: $(grep rolling "$work/log6" "$work/log")"
+grep -q "5e-08" "$work/e/equilibrium/summary.json" && ok || ko "the diagram did not take the profile's material"
+# Bad profiles and sets: one error line naming the key (and the allowed names), nothing written.
+printf '[profile]\nreadings = ["rolling-diameter"]\n' > "$work/unknown.toml"
+printf '[scene]\n"material.rolling_stifness" = 1\n' > "$work/badkey.toml"
+for bad in "--profile $work/unknown.toml:profile.readings: unknown reading 'rolling-diameter' (one of: rolling-reduced-radius" \
+           "--profile $work/badkey.toml:material.rolling_stifness" "--profile $work/absent.toml:profile: cannot read" \
+           "--set material.restitution=2:material.restitution"; do
+  opt="${bad%%:*}"; want="${bad#*:}"
+  rm -rf "$work/b"
+  if "$adem" figure table3 $opt --plans "$plans" --out "$work/b" > /dev/null 2> "$work/err"; then ko "$opt accepted"
+  else [ "$(wc -l < "$work/err")" = 1 ] && grep -qF "$want" "$work/err" && [ ! -e "$work/b" ] && ok || ko "$opt: $(cat "$work/err")"; fi
+done
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

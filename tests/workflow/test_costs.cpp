@@ -95,7 +95,7 @@ TEST_CASE("a cost record: the finished cases of a sweep folder, written and read
           "[costs]") {
   const fs::path out = fresh("folder");
   SweepPlan plan;
-  plan.name = "p";
+  plan.name = std::string("p");
   plan.cases = {make_case(0, 1), make_case(1, 2)};
   // Case 0 finished (its scene and its summary), case 1 not.
   fs::create_directories(case_dir(out, 0));
