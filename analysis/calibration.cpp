@@ -140,42 +140,58 @@ Surrogate fit(const std::vector<Sample>& samples) {
   return out;
 }
 
-Result calibrate(const Surrogate& s, const Target& t) {
-  check::positive("target", t.phi_scale);
-  check::positive("target", t.Z_scale);
-  check::finite("target", t.volume_fraction);
-  check::finite("target", t.coordination);
-  struct Context {
-    const Surrogate* s;
-    const Target* t;
-  } ctx{&s, &t};
+Result calibrate(const Surrogate& s, const Target& t) { return calibrate_joint({{s, t}}); }
+
+Result calibrate_joint(const std::vector<std::pair<Surrogate, Target>>& fits) {
+  if (fits.empty()) throw InputError("labels", "a calibration needs at least one target");
+  for (const auto& [s, t] : fits) {
+    check::positive("target", t.phi_scale);
+    check::positive("target", t.Z_scale);
+    check::finite("target", t.volume_fraction);
+    check::finite("target", t.coordination);
+  }
+  // The box every surrogate covers (no extrapolation for any of them).
+  double u_min = fits[0].first.u_min, u_max = fits[0].first.u_max, e_min = fits[0].first.e_min, e_max = fits[0].first.e_max;
+  for (const auto& f : fits) {
+    u_min = std::max(u_min, f.first.u_min);
+    u_max = std::min(u_max, f.first.u_max);
+    e_min = std::max(e_min, f.first.e_min);
+    e_max = std::min(e_max, f.first.e_max);
+  }
+  if (!(u_max > u_min) || !(e_max > e_min))
+    throw InputError("labels", "the targets' sweeps share no (E, e) range to calibrate in");
+  auto total = [&](double u, double e) {
+    double chi2 = 0.0;
+    for (const auto& [s, t] : fits) chi2 += misfit(s, t, u, e);
+    return chi2;
+  };
+  using Total = decltype(total);
   auto objective = [](unsigned, const double* x, double*, void* data) -> double {
-    const auto* c = static_cast<const Context*>(data);
-    return misfit(*c->s, *c->t, x[0], x[1]);
+    return (*static_cast<const Total*>(data))(x[0], x[1]);
   };
   // Work in box-normalised coordinates so that one tolerance fits both directions.
-  const double du = s.u_max - s.u_min, de = s.e_max - s.e_min;
+  const double du = u_max - u_min, de = e_max - e_min;
   Result best;
   best.misfit = std::numeric_limits<double>::infinity();
   constexpr int grid = 5;
   for (int i = 0; i < grid; ++i) {
     for (int j = 0; j < grid; ++j) {
       nlopt::opt opt(nlopt::LN_BOBYQA, 2);
-      opt.set_lower_bounds(std::vector<double>{s.u_min, s.e_min});
-      opt.set_upper_bounds(std::vector<double>{s.u_max, s.e_max});
-      opt.set_min_objective(objective, &ctx);
+      opt.set_lower_bounds(std::vector<double>{u_min, e_min});
+      opt.set_upper_bounds(std::vector<double>{u_max, e_max});
+      opt.set_min_objective(objective, &total);
       opt.set_xtol_abs(std::vector<double>{1e-9 * du, 1e-9 * de});
       opt.set_ftol_abs(1e-14);
       opt.set_maxeval(2000);
       opt.set_initial_step(std::vector<double>{0.1 * du, 0.1 * de});
-      std::vector<double> x{s.u_min + du * (i + 0.5) / grid, s.e_min + de * (j + 0.5) / grid};
+      std::vector<double> x{u_min + du * (i + 0.5) / grid, e_min + de * (j + 0.5) / grid};
       double f = 0.0;
       int status = 0;
       try {
         status = static_cast<int>(opt.optimize(x, f));
       } catch (const nlopt::roundoff_limited&) {
         status = static_cast<int>(nlopt::ROUNDOFF_LIMITED);
-        f = misfit(s, t, x[0], x[1]);
+        f = total(x[0], x[1]);
       }
       ++best.starts;
       if (f < best.misfit) {
@@ -186,13 +202,11 @@ Result calibrate(const Surrogate& s, const Target& t) {
       }
     }
   }
-  const int starts = best.starts;
   const double u = std::log10(best.youngs_modulus), e = best.restitution;
-  best.starts = starts;
-  best.volume_fraction = evaluate(s.phi, u, e);
-  best.coordination = evaluate(s.Z, u, e);
+  best.volume_fraction = evaluate(fits[0].first.phi, u, e);
+  best.coordination = evaluate(fits[0].first.Z, u, e);
   const double eps_u = 1e-6 * du, eps_e = 1e-6 * de;
-  best.on_boundary = u - s.u_min < eps_u || s.u_max - u < eps_u || e - s.e_min < eps_e || s.e_max - e < eps_e;
+  best.on_boundary = u - u_min < eps_u || u_max - u < eps_u || e - e_min < eps_e || e_max - e < eps_e;
   return best;
 }
 
@@ -336,7 +350,7 @@ nlohmann::json calibration_json(const std::string& sweep, const std::string& lab
   return j;
 }
 
-std::vector<Choice> calibrate_choices(const std::vector<Sample>& samples, const Target& t,
+std::vector<Choice> calibrate_choices(const std::vector<Sample>& samples, const std::vector<LabelTarget>& targets,
                                       const std::vector<std::string>& only) {
   std::vector<std::string> present;  // the sweep's readings, first appearance first
   for (const Sample& x : samples)
@@ -349,17 +363,35 @@ std::vector<Choice> calibrate_choices(const std::vector<Sample>& samples, const 
     if (std::find(present.begin(), present.end(), r) == present.end())
       throw InputError("readings", "no run of the sweep is under reading '" + r + "' (it has: " + has + ")");
   }
+  if (targets.empty()) throw InputError("labels", "a calibration needs at least one target");
   std::vector<Choice> out;
   for (const auto& r : present) {
     if (!only.empty() && std::find(only.begin(), only.end(), r) == only.end()) continue;
-    std::vector<Sample> mine;
-    std::copy_if(samples.begin(), samples.end(), std::back_inserter(mine), [&](const Sample& x) { return x.reading == r; });
-    Choice c{r, fit(mine), {}};
-    c.result = calibrate(c.surrogate, t);
+    Choice c{r, {}, {}, {}};
+    std::vector<std::pair<Surrogate, Target>> fits;
+    for (const LabelTarget& lt : targets) {
+      std::vector<Sample> mine;  // this reading's runs of this label ("" = every label)
+      std::copy_if(samples.begin(), samples.end(), std::back_inserter(mine),
+                   [&](const Sample& x) { return x.reading == r && (lt.label.empty() || x.label == lt.label); });
+      if (mine.empty())
+        throw InputError("labels", "the sweep has no run of case '" + lt.label + "'" + (r.empty() ? "" : " under " + r));
+      fits.emplace_back(fit(mine), lt.target);
+    }
+    c.surrogate = fits.front().first;
+    c.result = calibrate_joint(fits);
+    const double u = std::log10(c.result.youngs_modulus), e = c.result.restitution;
+    for (std::size_t k = 0; k < targets.size(); ++k)
+      c.labels.push_back({targets[k].label, targets[k].target, fits[k].first, evaluate(fits[k].first.phi, u, e),
+                          evaluate(fits[k].first.Z, u, e)});
     out.push_back(std::move(c));
   }
   std::stable_sort(out.begin(), out.end(), [](const Choice& a, const Choice& b) { return a.result.misfit < b.result.misfit; });
   return out;
+}
+
+std::vector<Choice> calibrate_choices(const std::vector<Sample>& samples, const Target& t,
+                                      const std::vector<std::string>& only) {
+  return calibrate_choices(samples, std::vector<LabelTarget>{{"", t}}, only);
 }
 
 nlohmann::json choices_json(const std::vector<Choice>& choices) {
@@ -375,6 +407,17 @@ nlohmann::json choices_json(const std::vector<Choice>& choices) {
                  {"runs", c.surrogate.samples},
                  {"volume_fraction_rms_residual", c.surrogate.phi_rms},
                  {"coordination_rms_residual", c.surrogate.Z_rms}});
+  for (std::size_t k = 0; k < choices.size(); ++k)
+    if (choices[k].labels.size() > 1 || (!choices[k].labels.empty() && !choices[k].labels[0].label.empty()))
+      for (const LabelFit& f : choices[k].labels)
+        j[k]["cases"].push_back({{"label", f.label},
+                                 {"target_volume_fraction", f.target.volume_fraction},
+                                 {"target_coordination_number", f.target.coordination},
+                                 {"predicted_volume_fraction", f.volume_fraction},
+                                 {"predicted_coordination_number", f.coordination},
+                                 {"runs", f.surrogate.samples},
+                                 {"volume_fraction_rms_residual", f.surrogate.phi_rms},
+                                 {"coordination_rms_residual", f.surrogate.Z_rms}});
   return j;
 }
 
@@ -385,6 +428,19 @@ std::string choices_text(const std::vector<Choice>& choices) {
     out += printf_string("  %-26s E = %.4g Pa, e = %.4f -> phi = %.4f, Z = %.4f, chi2 = %.4g%s\n", c.reading.c_str(),
                          c.result.youngs_modulus, c.result.restitution, c.result.volume_fraction,
                          c.result.coordination, c.result.misfit, c.result.on_boundary ? " (boundary)" : "");
+  return out;
+}
+
+std::string joint_text(const Choice& c) {
+  using common::printf_string;
+  std::string out = printf_string("joint        %zu cases, one (E, e): E = %.4g Pa, e = %.4f, chi2 = %.4g summed%s\n",
+                                  c.labels.size(), c.result.youngs_modulus, c.result.restitution, c.result.misfit,
+                                  c.result.on_boundary ? " (on the boundary of the sweeps' common range)" : "");
+  for (const LabelFit& f : c.labels)
+    out += printf_string("  case %-4s target phi = %.4f, Z = %.4f -> phi = %.4f, Z = %.4f (surrogate of %zu runs, RMS "
+                         "residual phi %.4f, Z %.4f)\n",
+                         f.label.c_str(), f.target.volume_fraction, f.target.coordination, f.volume_fraction,
+                         f.coordination, f.surrogate.samples, f.surrogate.phi_rms, f.surrogate.Z_rms);
   return out;
 }
 

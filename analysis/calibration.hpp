@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/paper.hpp"
@@ -73,6 +74,9 @@ struct Result {
 
 // Throws InputError ("target") for non-positive scales.
 Result calibrate(const Surrogate& s, const Target& t);
+// One (E, e) for several targets, each with its own surrogate (a case of its own): χ² summed over them, minimised
+// inside the box all the surrogates cover. Result's predictions are the first target's.
+Result calibrate_joint(const std::vector<std::pair<Surrogate, Target>>& fits);
 
 // calibration.json's record of a calibration (without the verification): the sweep and label it read, the
 // target with its scales, the surrogate (basis, coefficients, residuals, ranges) and the calibrated point.
@@ -86,16 +90,33 @@ std::string calibration_text(const std::string& sweep, const Target& t, const Su
 // once per reading, each with its own surrogate over (E, e); the choices come best first (smallest χ², ties in the
 // sweep's order). `only` keeps those readings; one that no run of the sweep has, or any when the sweep has no
 // reading column, is an InputError ("readings") naming the readings the sweep has.
+// Several cases at once (`--labels a,c`): each label its target (the paper's Table 3 row of that label) and its
+// surrogate, one (E, e) for all (calibrate_joint); the label "" takes every run (a single target).
+struct LabelTarget {
+  std::string label;
+  Target target;
+};
+struct LabelFit {
+  std::string label;
+  Target target;
+  Surrogate surrogate;
+  double volume_fraction = 0.0, coordination = 0.0;  // predicted at the calibrated (E, e)
+};
 struct Choice {
   std::string reading;
-  Surrogate surrogate;
+  Surrogate surrogate;  // the first target's
   Result result;
+  std::vector<LabelFit> labels;
 };
 std::vector<Choice> calibrate_choices(const std::vector<Sample>& samples, const Target& t,
+                                      const std::vector<std::string>& only = {});
+std::vector<Choice> calibrate_choices(const std::vector<Sample>& samples, const std::vector<LabelTarget>& targets,
                                       const std::vector<std::string>& only = {});
 // The choices as calibration.json's "choices" and as the table `adem calibrate` prints (one line each).
 nlohmann::json choices_json(const std::vector<Choice>& choices);
 std::string choices_text(const std::vector<Choice>& choices);
+// A joint calibration's lines: the (E, e), then each case's target and prediction.
+std::string joint_text(const Choice& c);
 
 // Reads the runs of a sweep: DIR/summary.json (preferred) or DIR/summary.csv, or the file itself. Columns used:
 // material.youngs_modulus, material.restitution, volume_fraction, coordination_number, label, seed, reading; a key that

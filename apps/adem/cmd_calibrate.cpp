@@ -2,6 +2,7 @@
 // too (one calibration per reading, the best chosen), from a sweep so that the deposition
 // reproduces a target packing (default: the paper's Table 1 row 1, φ = 0.155, Z = 2.24), and with --verify
 // predict the held-out rows of Table 1 and the cases of Table 3 at the calibrated (E, e) (docs/parameters.md).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 
 #include "adem_version.hpp"
 #include "analysis/calibration.hpp"
+#include "analysis/paper.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "dem/common/check.hpp"
@@ -42,6 +44,7 @@ struct CalibrateOptions {
   std::int64_t count = 1000;
   std::vector<std::string> sets;
   std::vector<std::string> readings;  // the discrete choices to calibrate over (empty: every reading of the sweep)
+  std::vector<std::string> labels;    // a joint calibration over these cases (Table 3's targets)
   bool quiet = false;
   bool sensitivity = false;
   double reference_E = contact::Material{}.youngs_modulus;
@@ -68,8 +71,21 @@ void run_calibrate(const CalibrateOptions& o) {
     return;
   }
   for (const auto& name : o.readings) workflow::reading(name, "readings");  // names adem knows
+  // --labels: one target per case, the paper's Table 3 row of that label, at the --phi-scale and --z-scale.
+  std::vector<cal::LabelTarget> targets;
+  if (!o.labels.empty() && !o.label.empty()) throw InputError("labels", "and --label exclude each other");
+  for (const auto& l : o.labels) {
+    const auto row = std::find_if(analysis::paper::table3.begin(), analysis::paper::table3.end(),
+                                  [&](const auto& r) { return l == r.label; });
+    if (row == analysis::paper::table3.end()) throw InputError("labels", "'" + l + "' is not a case of Table 3 (a-g)");
+    cal::Target t = o.target;
+    t.volume_fraction = row->volume_fraction;
+    t.coordination = row->coordination;
+    targets.push_back({l, t});
+  }
+  if (targets.empty()) targets.push_back({"", o.target});
   const auto samples = cal::read_sweep(o.sweep, o.label, o.fixed_E, o.fixed_e);
-  const std::vector<cal::Choice> choices = cal::calibrate_choices(samples, o.target, o.readings);
+  const std::vector<cal::Choice> choices = cal::calibrate_choices(samples, targets, o.readings);
   const cal::Choice& best = choices.front();
   const cal::Surrogate& sur = best.surrogate;
   const cal::Result& r = best.result;
@@ -95,7 +111,12 @@ void run_calibrate(const CalibrateOptions& o) {
     std::cout << cal::choices_text(choices);
     std::printf("best reading %s\n", best.reading.c_str());
   }
-  std::cout << cal::calibration_text(o.sweep, o.target, sur, r);
+  if (o.labels.empty()) {
+    std::cout << cal::calibration_text(o.sweep, o.target, sur, r);
+  } else {
+    j["joint"] = cal::choices_json({best})[0]["cases"];
+    std::cout << cal::joint_text(best);
+  }
 
   if (o.verify) {
     std::cout << validation::held_out_header(o.count, o.seeds);
@@ -132,6 +153,10 @@ void register_calibrate(CLI::App& app) {
       ->delimiter(',');
   c->add_option("--count", o->count, "N of the verification runs (default 1000)");
   c->add_option("--set", o->sets, "Scene key override for the verification runs (repeatable)");
+  c->add_option("--labels", o->labels,
+                "A joint calibration over these cases of the sweep (Table 3 labels, e.g. a,c), each against the paper's "
+                "row")
+      ->delimiter(',');
   c->add_option("--readings", o->readings,
                 "Calibrate over only these readings of a sweep with [grid] reading (default: all it has; names: " +
                     workflow::reading_names() + ")")

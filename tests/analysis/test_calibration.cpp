@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 
 #include "analysis/calibration.hpp"
@@ -99,7 +100,7 @@ TEST_CASE("calibrate: an unreachable target ends on the box, at the closest poin
 
 TEST_CASE("calibrate: degenerate designs and bad targets are refused", "[calibration][validation]") {
   std::vector<Sample> line;
-  for (double u : {7.0, 8.0, 9.0, 10.0, 11.0, 12.0}) line.push_back({std::pow(10.0, u), 0.5, 0.2, 2.0, "", 0});
+  for (double u : {7.0, 8.0, 9.0, 10.0, 11.0, 12.0}) line.push_back({std::pow(10.0, u), 0.5, 0.2, 2.0, "", 0, ""});
   CHECK_THROWS_AS(fit(line), adem::InputError);
   Target t;
   t.phi_scale = 0.0;
@@ -139,8 +140,8 @@ TEST_CASE("read_sweep: summary.json and summary.csv, label filter, fixed values 
 }
 
 TEST_CASE("aggregate: seed means and sample standard deviations per (label, E, e)", "[calibration]") {
-  const std::vector<Sample> s{{1e8, 0.5, 0.20, 2.4, "a", 1}, {1e8, 0.5, 0.22, 2.6, "a", 2}, {1e9, 0.5, 0.30, 3.0, "a", 1},
-                              {1e8, 0.5, 0.40, 3.5, "c", 1}};
+  const std::vector<Sample> s{{1e8, 0.5, 0.20, 2.4, "a", 1, ""}, {1e8, 0.5, 0.22, 2.6, "a", 2, ""}, {1e9, 0.5, 0.30, 3.0, "a", 1, ""},
+                              {1e8, 0.5, 0.40, 3.5, "c", 1, ""}};
   const auto p = aggregate(s);
   REQUIRE(p.size() == 3);
   CHECK(p[0].runs == 2);
@@ -174,4 +175,95 @@ TEST_CASE("the calibration record gives the sweep's range in pascals and flags a
   CHECK_THAT(calibration_text("sweep.csv", outside, s, out), Contains("on the sweep's boundary"));
   CHECK_THAT(calibration_text("sweep.csv", inside, s, in), !Contains("on the sweep's boundary"));
   CHECK_THAT(calibration_text("sweep.csv", inside, s, in), Contains("32 runs, 16 distinct (E, e)"));
+}
+
+namespace {
+
+// The grid above relabelled: its runs as case `label` under `reading`, the truth shifted by (dphi, dZ), u in
+// [u_lo, 10].
+std::vector<Sample> relabelled(const std::string& label, const std::string& reading, double dphi, double dZ,
+                               double u_lo = 7.0) {
+  std::vector<Sample> out;
+  for (Sample x : grid(0.0, 1)) {
+    if (std::log10(x.youngs_modulus) < u_lo - 1e-9) continue;
+    x.label = label;
+    x.reading = reading;
+    x.volume_fraction += dphi;
+    x.coordination += dZ;
+    out.push_back(x);
+  }
+  return out;
+}
+
+std::string error_key(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const adem::InputError& e) {
+    return e.key();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("joint calibration: one (E, e) for two cases, in the range both sweeps cover", "[calibration]") {
+  // Case c packs 0.1 denser and 0.5 contacts higher than a; the targets are both cases at (u, e) = (8.6, 0.55).
+  std::vector<Sample> s = relabelled("a", "", 0.0, 0.0);
+  const std::vector<Sample> c = relabelled("c", "", 0.1, 0.5, 8.0);
+  s.insert(s.end(), c.begin(), c.end());
+  Target ta, tc;
+  ta.volume_fraction = evaluate(true_phi, 8.6, 0.55);
+  ta.coordination = evaluate(true_Z, 8.6, 0.55);
+  tc.volume_fraction = ta.volume_fraction + 0.1;
+  tc.coordination = ta.coordination + 0.5;
+  const auto choices = calibrate_choices(s, {{"a", ta}, {"c", tc}});
+  REQUIRE(choices.size() == 1);
+  const Choice& j = choices.front();
+  CHECK_THAT(std::log10(j.result.youngs_modulus), WithinAbs(8.6, 1e-4));
+  CHECK_THAT(j.result.restitution, WithinAbs(0.55, 1e-4));
+  CHECK(j.result.misfit < 1e-8);
+  REQUIRE(j.labels.size() == 2);
+  CHECK_THAT(j.labels[1].volume_fraction, WithinAbs(tc.volume_fraction, 1e-6));
+  CHECK(j.labels[1].surrogate.u_min == 8.0);
+  // A target below c's range (u = 7.5) ends on the common range's edge u = 8, not inside a's wider range.
+  ta.volume_fraction = evaluate(true_phi, 7.5, 0.55);
+  ta.coordination = evaluate(true_Z, 7.5, 0.55);
+  tc.volume_fraction = ta.volume_fraction + 0.1;
+  tc.coordination = ta.coordination + 0.5;
+  const Choice edge = calibrate_choices(s, {{"a", ta}, {"c", tc}}).front();
+  CHECK_THAT(std::log10(edge.result.youngs_modulus), WithinAbs(8.0, 1e-6));
+  CHECK(edge.result.on_boundary);
+  // Each case alone reaches its own target (the sum is not a shortcut for one of them).
+  CHECK(calibrate_choices(s, {{"a", ta}}).front().result.misfit < 1e-8);
+  // A case the sweep does not have, or two sweeps without a common range, are refused.
+  CHECK(error_key([&] { calibrate_choices(s, {{"a", ta}, {"d", tc}}); }) == "labels");
+  std::vector<Sample> apart = relabelled("a", "", 0.0, 0.0);
+  for (Sample& x : apart) x.restitution *= 0.5;  // e in [0.15, 0.45]
+  const std::vector<Sample> high = relabelled("c", "", 0.0, 0.0);
+  for (Sample x : high) {
+    x.restitution = x.restitution * 0.5 + 0.5;  // e in [0.65, 0.95]
+    apart.push_back(x);
+  }
+  CHECK(error_key([&] { calibrate_choices(apart, {{"a", ta}, {"c", tc}}); }) == "labels");
+}
+
+TEST_CASE("discrete choices: one calibration per reading, the reachable reading first", "[calibration]") {
+  // Under "near" the target lies inside the surrogate's range; under "far" (0.2 denser everywhere) it does not.
+  std::vector<Sample> s = relabelled("a", "far", 0.2, 0.0);
+  const std::vector<Sample> near = relabelled("a", "near", 0.0, 0.0);
+  s.insert(s.end(), near.begin(), near.end());
+  Target t;
+  t.volume_fraction = evaluate(true_phi, 9.1, 0.6);
+  t.coordination = evaluate(true_Z, 9.1, 0.6);
+  const auto both = calibrate_choices(s, t);
+  REQUIRE(both.size() == 2);
+  CHECK(both[0].reading == "near");
+  CHECK(both[0].result.misfit < 1e-8);
+  CHECK(both[1].reading == "far");
+  CHECK(both[1].result.misfit > 1.0);
+  const auto far = calibrate_choices(s, t, {"far"});
+  REQUIRE(far.size() == 1);
+  CHECK(far[0].reading == "far");
+  CHECK(error_key([&] { calibrate_choices(s, t, {"middle"}); }) == "readings");
+  CHECK(error_key([&] { calibrate_choices(grid(0.0, 1), t, {"near"}); }) == "readings");
 }

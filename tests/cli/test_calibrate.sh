@@ -125,6 +125,27 @@ for bad in "$choice:rolling-diameter:unknown reading 'rolling-diameter' (one of:
   else [ "$(wc -l < "$work/badr.err")" = 1 ] && grep -q -- "--readings" "$work/badr.err" && grep -qF "$want" "$work/badr.err" \
        && [ ! -e "$work/badr" ] && ok || ko "--readings $name: $(cat "$work/badr.err")"; fi
 done
+# A joint calibration over two cases (--labels a,c against Table 3's a: 0.155 / 2.24 and c: 0.372 / 3.18): the
+# synthetic a and c meet their targets at one (E, e) = (10^8.15 Pa, 0.675), which the joint fit finds.
+joint="$work/joint.csv"
+{
+  echo "label,material.youngs_modulus,material.restitution,seed,volume_fraction,coordination_number"
+  for u in 7 8 9; do for e in 0.3 0.5 0.7; do
+    awk -v u=$u -v e=$e 'BEGIN { p = 0.1 + 0.01 * u + 0.02 * e; z = 2.0 + 0.05 * u - 0.1 * e;
+      printf "a,1e%d,%s,1,%.4f,%.4f\n", u, e, p - 0.04, z - 0.1; printf "c,1e%d,%s,1,%.4f,%.4f\n", u, e, p + 0.177, z + 0.84 }'
+  done; done
+} > "$joint"
+"$adem" calibrate --sweep "$joint" --labels a,c --out "$work/joint" > "$work/joint.log" 2>&1 \
+  && grep -q "^joint        2 cases, one (E, e): E = 1.413e+08 Pa, e = 0.6750" "$work/joint.log" \
+  && grep -q "^  case c    target phi = 0.3720, Z = 3.1800 -> phi = 0.3720, Z = 3.1800" "$work/joint.log" \
+  && grep -q '"joint"' "$work/joint/calibration.json" && ok || ko "joint calibration: $(cat "$work/joint.log")"
+for bad in "--labels a,h:'h' is not a case of Table 3" "--labels a,d:no run of case 'd'" "--labels a --label a:exclude each other"; do
+  opt="${bad%%:*}"; want="${bad#*:}"
+  rm -rf "$work/badl"
+  if "$adem" calibrate --sweep "$joint" $opt --out "$work/badl" > /dev/null 2> "$work/badl.err"; then ko "$opt accepted"
+  else [ "$(wc -l < "$work/badl.err")" = 1 ] && grep -qF -- "$want" "$work/badl.err" && [ ! -e "$work/badl" ] && ok \
+       || ko "$opt: $(cat "$work/badl.err")"; fi
+done
 
 echo "calibrate contracts: $pass passed, $fail failed"
 [ "$fail" = 0 ]

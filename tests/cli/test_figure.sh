@@ -89,6 +89,10 @@ printf '[profile]\nreadings = ["rolling-length-50nm"]\n' > "$work/length.toml"
 grep -q "one rolling line per size" "$work/log6" && grep -q "one rolling line for every size" "$work/log" && ok \
   || ko "the equilibrium figure does not say which rolling lines it draws: $(grep rolling "$work/log6" "$work/log")"
 grep -q "5e-08" "$work/e/equilibrium/summary.json" && ok || ko "the diagram did not take the profile's material"
+# The rolling limit at 90 deg per size (the diagram's log): three values under the fixed length, one under theta R.
+rolls() { grep -o "rolling [0-9.e+-]* F_C" "$1" | sort -u | wc -l; }
+[ "$(rolls "$work/e/equilibrium/equilibrium.log")" = 3 ] && [ "$(rolls "$work/f/equilibrium/equilibrium.log")" = 1 ] && ok \
+  || ko "rolling limits per size: $(grep -o 'rolling [0-9.e+-]* F_C' "$work/e/equilibrium/equilibrium.log" "$work/f/equilibrium/equilibrium.log")"
 # Bad profiles and sets: one error line naming the key (and the allowed names), nothing written.
 printf '[profile]\nreadings = ["rolling-diameter"]\n' > "$work/unknown.toml"
 printf '[scene]\n"material.rolling_stifness" = 1\n' > "$work/badkey.toml"
