@@ -119,7 +119,9 @@ std::string choices_text(const std::vector<Choice>& choices);
 std::string joint_text(const Choice& c);
 
 // Reads the runs of a sweep: DIR/summary.json (preferred) or DIR/summary.csv, or the file itself. Columns used:
-// material.youngs_modulus, material.restitution, volume_fraction, coordination_number, label, seed, reading; a key that
+// material.youngs_modulus, material.restitution, volume_fraction, coordination_number (volume_fraction_surface and
+// coordination_number_surface instead where the table has them: the figures' reading of the slab), label, seed,
+// reading; a key that
 // does not vary across the plan has no column, so `fixed_E` / `fixed_e` (> 0 / >= 0) supply it. Rows whose label
 // is not `label` are dropped when `label` is not empty. Throws InputError ("summary") on a missing file or column.
 std::vector<Sample> read_sweep(const std::filesystem::path& path, const std::string& label = "", double fixed_E = 0.0,

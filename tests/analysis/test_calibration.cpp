@@ -136,6 +136,25 @@ TEST_CASE("read_sweep: summary.json and summary.csv, label filter, fixed values 
   CHECK(csv[0].youngs_modulus == 1e7);
   CHECK(csv[1].restitution == 0.5);
   CHECK(csv[1].coordination == 2.1);
+  // Where the table has the figures' reading of the slab (the surface columns of a sweep's summary), φ and Z are
+  // that reading's, not the top reading's; a null surface value (an older run) falls back to the top reading.
+  {
+    std::ofstream c(dir / "r.csv");
+    c << "label,seed,reading,material.youngs_modulus,material.restitution,volume_fraction,coordination_number,"
+         "volume_fraction_surface,coordination_number_surface\n"
+      << "a,1,rolling-length-50nm,1e8,0.5,0.16,2.11,0.17,2.13\n";
+    std::ofstream j(dir / "r.json");
+    j << R"([{"label":"a","seed":1,"material.youngs_modulus":1e8,"material.restitution":0.5,"volume_fraction":0.16,)"
+      << R"("coordination_number":2.11,"volume_fraction_surface":0.17,"coordination_number_surface":null}])";
+  }
+  const auto surface = read_sweep(dir / "r.csv");
+  REQUIRE(surface.size() == 1);
+  CHECK(surface[0].volume_fraction == 0.17);
+  CHECK(surface[0].coordination == 2.13);
+  CHECK(surface[0].reading == "rolling-length-50nm");
+  const auto mixed = read_sweep(dir / "r.json");
+  CHECK(mixed[0].volume_fraction == 0.17);
+  CHECK(mixed[0].coordination == 2.11);
   std::filesystem::remove_all(dir);
 }
 
