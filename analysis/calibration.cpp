@@ -81,10 +81,9 @@ double json_number(const nlohmann::json& v, const std::string& key) {
 }
 
 constexpr const char* key_E = "material.youngs_modulus";
-// φ and Z by the figures' reading of the slab (analysis::figure_reading, the surface reading; docs/analysis.md).
-static_assert(figure_reading == Reading::surface, "the calibration reads the figures' columns");
-constexpr const char* phi_reading = "volume_fraction_surface";
-constexpr const char* z_reading = "coordination_number_surface";
+// φ and Z by the figures' reading of the slab (analysis::figure_reading; docs/analysis.md).
+const std::string phi_reading = volume_fraction_key(figure_reading);
+const std::string z_reading = coordination_key(figure_reading);
 constexpr const char* key_e = "material.restitution";
 
 }  // namespace
@@ -243,8 +242,8 @@ std::vector<Sample> read_sweep(const fs::path& path, const std::string& label, d
       need(row.contains("volume_fraction"), "volume_fraction");
       need(row.contains("coordination_number"), "coordination_number");
       // The figures' reading of the slab where the row has it (a null: a run older than the readings).
-      const char* kp = row.contains(phi_reading) && row.at(phi_reading).is_number() ? phi_reading : "volume_fraction";
-      const char* kz = row.contains(z_reading) && row.at(z_reading).is_number() ? z_reading : "coordination_number";
+      const std::string kp = row.contains(phi_reading) && row.at(phi_reading).is_number() ? phi_reading : "volume_fraction";
+      const std::string kz = row.contains(z_reading) && row.at(z_reading).is_number() ? z_reading : "coordination_number";
       s.youngs_modulus = row.contains(key_E) ? json_number(row.at(key_E), key_E) : fixed_E;
       s.restitution = row.contains(key_e) ? json_number(row.at(key_e), key_e) : fixed_e;
       s.volume_fraction = json_number(row.at(kp), kp);
@@ -263,8 +262,8 @@ std::vector<Sample> read_sweep(const fs::path& path, const std::string& label, d
     };
     const long cE = col(key_E), ce = col(key_e), cl = col("label"), cs = col("seed"), cr = col("reading");
     // The figures' reading of the slab where the table has it.
-    const char* kp = col(phi_reading) >= 0 ? phi_reading : "volume_fraction";
-    const char* kz = col(z_reading) >= 0 ? z_reading : "coordination_number";
+    const std::string kp = col(phi_reading) >= 0 ? phi_reading : "volume_fraction";
+    const std::string kz = col(z_reading) >= 0 ? z_reading : "coordination_number";
     const long cp = col(kp), cz = col(kz);
     need(cE >= 0 || fixed_E > 0.0, key_E);
     need(ce >= 0 || fixed_e >= 0.0, key_e);
@@ -282,8 +281,8 @@ std::vector<Sample> read_sweep(const fs::path& path, const std::string& label, d
       if (!label.empty() && s.label != label) continue;
       s.youngs_modulus = cE >= 0 ? to_number(key_E, at(cE, key_E)) : fixed_E;
       s.restitution = ce >= 0 ? to_number(key_e, at(ce, key_e)) : fixed_e;
-      s.volume_fraction = to_number(kp, at(cp, kp));
-      s.coordination = to_number(kz, at(cz, kz));
+      s.volume_fraction = to_number(kp, at(cp, kp.c_str()));
+      s.coordination = to_number(kz, at(cz, kz.c_str()));
       s.seed = cs >= 0 ? static_cast<long long>(to_number("seed", at(cs, "seed"))) : 0;
       s.reading = cr >= 0 ? at(cr, "reading") : std::string();
       out.push_back(s);

@@ -75,6 +75,10 @@ inline constexpr Reading figure_reading = Reading::surface;
 inline constexpr std::array<Reading, 4> all_readings{Reading::top, Reading::surface, Reading::equivalent,
                                                      Reading::bulk};
 const char* to_string(Reading r);
+// The names of φ and Z by a reading in a run's summary.json and a sweep's table: "volume_fraction_surface",
+// "coordination_number_surface", ...
+inline std::string volume_fraction_key(Reading r) { return std::string("volume_fraction_") + to_string(r); }
+inline std::string coordination_key(Reading r) { return std::string("coordination_number_") + to_string(r); }
 // "top", "surface", "equivalent" or "bulk"; anything else → InputError(key, "... must be one of ...").
 Reading parse_reading(const std::string& key, const std::string& text);
 

@@ -161,11 +161,11 @@ struct Context {
 // φ and Z of a merged row by the figures' reading (analysis::figure_reading); rows of runs older than the readings
 // have only the top reading.
 double phi_of(const json& r) {
-  const std::string k = std::string("volume_fraction_") + analysis::to_string(analysis::figure_reading);
+  const std::string k = analysis::volume_fraction_key(analysis::figure_reading);
   return r.contains(k) && r[k].is_number() ? r[k].get<double>() : r["volume_fraction"].get<double>();
 }
 double z_of(const json& r) {
-  const std::string k = std::string("coordination_number_") + analysis::to_string(analysis::figure_reading);
+  const std::string k = analysis::coordination_key(analysis::figure_reading);
   return r.contains(k) && r[k].is_number() ? r[k].get<double>() : r["coordination_number"].get<double>();
 }
 

@@ -71,9 +71,8 @@ nlohmann::json run_summary(const scene::Deposition& dep, double wall_time_s, con
                                                                    analysis::default_slab_hi);
     for (analysis::Reading r : analysis::all_readings) {
       const analysis::SlabReading& sr = pa.reading(r);
-      const std::string name = analysis::to_string(r);
-      s["volume_fraction_" + name] = sr.available ? nlohmann::json(sr.phi) : nlohmann::json(nullptr);
-      s["coordination_number_" + name] = sr.available ? nlohmann::json(sr.coordination) : nlohmann::json(nullptr);
+      s[analysis::volume_fraction_key(r)] = sr.available ? nlohmann::json(sr.phi) : nlohmann::json(nullptr);
+      s[analysis::coordination_key(r)] = sr.available ? nlohmann::json(sr.coordination) : nlohmann::json(nullptr);
     }
     const analysis::SlabReading& bulk = pa.reading(analysis::Reading::bulk);
     s["volume_fraction_bulk_error"] = bulk.available ? nlohmann::json(bulk.phi_error) : nlohmann::json(nullptr);
