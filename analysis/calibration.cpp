@@ -12,7 +12,7 @@
 #include <sstream>
 #include <utility>
 
-#include "analysis/profile.hpp"
+#include "analysis/report.hpp"
 #include "dem/common/check.hpp"
 #include "dem/common/error.hpp"
 #include "dem/common/format.hpp"
@@ -241,13 +241,12 @@ std::vector<Sample> read_sweep(const fs::path& path, const std::string& label, d
       need(row.contains(key_e) || fixed_e >= 0.0, key_e);
       need(row.contains("volume_fraction"), "volume_fraction");
       need(row.contains("coordination_number"), "coordination_number");
-      // The figures' reading of the slab where the row has it (a null: a run older than the readings).
-      const std::string kp = row.contains(phi_reading) && row.at(phi_reading).is_number() ? phi_reading : "volume_fraction";
-      const std::string kz = row.contains(z_reading) && row.at(z_reading).is_number() ? z_reading : "coordination_number";
       s.youngs_modulus = row.contains(key_E) ? json_number(row.at(key_E), key_E) : fixed_E;
       s.restitution = row.contains(key_e) ? json_number(row.at(key_e), key_e) : fixed_e;
-      s.volume_fraction = json_number(row.at(kp), kp);
-      s.coordination = json_number(row.at(kz), kz);
+      s.volume_fraction = figure_volume_fraction(row);  // the figures' reading of the slab where the row has it
+      s.coordination = figure_coordination(row);
+      if (!std::isfinite(s.volume_fraction) || !std::isfinite(s.coordination))
+        throw InputError("summary", file.string() + ": a run without numbers for volume_fraction, coordination_number");
       s.seed = row.value("seed", 0LL);
       s.reading = row.contains("reading") && row.at("reading").is_string() ? row.at("reading").get<std::string>() : "";
       out.push_back(s);
@@ -261,10 +260,9 @@ std::vector<Sample> read_sweep(const fs::path& path, const std::string& label, d
       return it == head.end() ? -1 : static_cast<long>(it - head.begin());
     };
     const long cE = col(key_E), ce = col(key_e), cl = col("label"), cs = col("seed"), cr = col("reading");
-    // The figures' reading of the slab where the table has it.
-    const std::string kp = col(phi_reading) >= 0 ? phi_reading : "volume_fraction";
-    const std::string kz = col(z_reading) >= 0 ? z_reading : "coordination_number";
-    const long cp = col(kp), cz = col(kz);
+    // The figures' reading of the slab where the table has it (an empty field: a run older than the readings,
+    // read by the top reading as in summary.json).
+    const long cp = col("volume_fraction"), cz = col("coordination_number"), cps = col(phi_reading), czs = col(z_reading);
     need(cE >= 0 || fixed_E > 0.0, key_E);
     need(ce >= 0 || fixed_e >= 0.0, key_e);
     need(cp >= 0, "volume_fraction");
@@ -281,8 +279,12 @@ std::vector<Sample> read_sweep(const fs::path& path, const std::string& label, d
       if (!label.empty() && s.label != label) continue;
       s.youngs_modulus = cE >= 0 ? to_number(key_E, at(cE, key_E)) : fixed_E;
       s.restitution = ce >= 0 ? to_number(key_e, at(ce, key_e)) : fixed_e;
-      s.volume_fraction = to_number(kp, at(cp, kp.c_str()));
-      s.coordination = to_number(kz, at(cz, kz.c_str()));
+      auto reading_or_top = [&](long reading, long top, const std::string& key, const char* top_key) {
+        return reading >= 0 && !at(reading, key.c_str()).empty() ? to_number(key, at(reading, key.c_str()))
+                                                                  : to_number(top_key, at(top, top_key));
+      };
+      s.volume_fraction = reading_or_top(cps, cp, phi_reading, "volume_fraction");
+      s.coordination = reading_or_top(czs, cz, z_reading, "coordination_number");
       s.seed = cs >= 0 ? static_cast<long long>(to_number("seed", at(cs, "seed"))) : 0;
       s.reading = cr >= 0 ? at(cr, "reading") : std::string();
       out.push_back(s);
@@ -396,6 +398,20 @@ std::vector<Choice> calibrate_choices(const std::vector<Sample>& samples, const 
     out.push_back(std::move(c));
   }
   std::stable_sort(out.begin(), out.end(), [](const Choice& a, const Choice& b) { return a.result.misfit < b.result.misfit; });
+  return out;
+}
+
+std::vector<LabelTarget> paper_targets(const std::vector<std::string>& labels, const Target& scales) {
+  if (labels.empty()) return {{"", scales}};
+  std::vector<LabelTarget> out;
+  for (const auto& l : labels) {
+    const auto row = std::find_if(paper::table3.begin(), paper::table3.end(), [&](const auto& r) { return l == r.label; });
+    if (row == paper::table3.end()) throw InputError("labels", "'" + l + "' is not a case of Table 3 (a-g)");
+    Target t = scales;
+    t.volume_fraction = row->volume_fraction;
+    t.coordination = row->coordination;
+    out.push_back({l, t});
+  }
   return out;
 }
 

@@ -108,6 +108,9 @@ struct Choice {
   Result result;
   std::vector<LabelFit> labels;
 };
+// The targets of Table 3's cases by label (`--labels a,c`), each at the scales of `scales`; an empty list gives the
+// single target `scales` itself (label "": every run). A label not in Table 3 is an InputError ("labels").
+std::vector<LabelTarget> paper_targets(const std::vector<std::string>& labels, const Target& scales);
 std::vector<Choice> calibrate_choices(const std::vector<Sample>& samples, const Target& t,
                                       const std::vector<std::string>& only = {});
 std::vector<Choice> calibrate_choices(const std::vector<Sample>& samples, const std::vector<LabelTarget>& targets,

@@ -75,6 +75,21 @@ void put_length(json& j, const std::string& key, double v, double d, bool define
 
 }  // namespace
 
+namespace {
+double reading_or_top(const json& r, const std::string& reading, const char* top) {
+  if (r.contains(reading) && r.at(reading).is_number()) return r.at(reading).get<double>();
+  if (r.contains(top) && r.at(top).is_number()) return r.at(top).get<double>();
+  return std::nan("");
+}
+}  // namespace
+
+double figure_volume_fraction(const json& record) {
+  return reading_or_top(record, volume_fraction_key(figure_reading), "volume_fraction");
+}
+double figure_coordination(const json& record) {
+  return reading_or_top(record, coordination_key(figure_reading), "coordination_number");
+}
+
 json readings_json(const ProfileAnalysis& p) {
   const double d = p.profile.diameter;
   json j;

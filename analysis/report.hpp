@@ -61,6 +61,12 @@ std::string summary_table(const PackingAnalysis& a);
 std::string readings_table(const ProfileAnalysis& p);
 std::string ensemble_table(const std::vector<EnsembleRun>& runs, const PhiFit& phi, const ZFit& z);
 
+// φ and Z by the figures' reading (figure_reading) of a run's summary.json or a sweep's merged row; a record of a run
+// older than the readings, or whose packing is too thin for the reading (null), has the top reading only
+// ("volume_fraction", "coordination_number"), which is returned then. NaN when the record has neither.
+double figure_volume_fraction(const nlohmann::json& record);
+double figure_coordination(const nlohmann::json& record);
+
 // The readings and the profile summary of analysis.json ("readings", "profile"; docs/analysis.md).
 nlohmann::json readings_json(const ProfileAnalysis& p);
 nlohmann::json profile_json(const ProfileAnalysis& p);

@@ -158,16 +158,9 @@ struct Context {
   }
 };
 
-// φ and Z of a merged row by the figures' reading (analysis::figure_reading); rows of runs older than the readings
-// have only the top reading.
-double phi_of(const json& r) {
-  const std::string k = analysis::volume_fraction_key(analysis::figure_reading);
-  return r.contains(k) && r[k].is_number() ? r[k].get<double>() : r["volume_fraction"].get<double>();
-}
-double z_of(const json& r) {
-  const std::string k = analysis::coordination_key(analysis::figure_reading);
-  return r.contains(k) && r[k].is_number() ? r[k].get<double>() : r["coordination_number"].get<double>();
-}
+// φ and Z of a merged row by the figures' reading (analysis::figure_reading).
+double phi_of(const json& r) { return analysis::figure_volume_fraction(r); }
+double z_of(const json& r) { return analysis::figure_coordination(r); }
 
 // The finished cases that came to rest (a case stopped at run.max_time is not a packing).
 json rows_of(const std::pair<workflow::SweepPlan, fs::path>& pr) {

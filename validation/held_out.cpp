@@ -5,7 +5,7 @@
 #include <cmath>
 #include <utility>
 
-#include "analysis/profile.hpp"
+#include "analysis/report.hpp"
 #include "dem/common/error.hpp"
 #include "dem/common/format.hpp"
 #include "dem/io/atomic_file.hpp"
@@ -115,11 +115,8 @@ std::vector<HeldOutRow> HeldOut::run(const std::function<void(const HeldOutRow&)
         scene::write_packing(dir / "packing.h5", dep, made_by_);
         io::write_text_atomically(dir / "summary.json", s.dump(2) + "\n");
       }
-      // φ and Z by the figures' reading of the slab (the surface reading, docs/analysis.md), as Table 3's figure.
-      const std::string kp = analysis::volume_fraction_key(analysis::figure_reading);
-      const std::string kz = analysis::coordination_key(analysis::figure_reading);
-      const double phi = s.contains(kp) && s.at(kp).is_number() ? s.at(kp).get<double>() : s.value("volume_fraction", 0.0);
-      const double z = s.contains(kz) && s.at(kz).is_number() ? s.at(kz).get<double>() : s.value("coordination_number", 0.0);
+      // φ and Z by the figures' reading of the slab (docs/analysis.md), as Table 3's figure.
+      const double phi = analysis::figure_volume_fraction(s), z = analysis::figure_coordination(s);
       phi_sum += phi;
       z_sum += z;
       row.wall_time_s += wall;

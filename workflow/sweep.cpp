@@ -311,9 +311,9 @@ SweepPlan load_plan(const fs::path& file, bool quick, const PlanSettings& settin
           const std::string& quoted = axes[a].values[at[a]];
           if (quoted.size() < 2 || quoted.front() != '"')
             throw InputError("grid.reading", "must be an array of reading names (" + reading_names() + ")");
-          c.reading = reading(quoted.substr(1, quoted.size() - 2), "grid.reading").name;
-          const KeyValues& keys = workflow::reading(c.reading, "grid.reading").keys;
-          c.overrides.insert(c.overrides.end(), keys.begin(), keys.end());
+          const Reading& named_reading = reading(quoted.substr(1, quoted.size() - 2), "grid.reading");
+          c.reading = named_reading.name;
+          c.overrides.insert(c.overrides.end(), named_reading.keys.begin(), named_reading.keys.end());
         }
         c.overrides.insert(c.overrides.end(), sets.begin(), sets.end());
         c.overrides.emplace_back("run.seed", std::to_string(seed));
@@ -334,8 +334,7 @@ SweepPlan load_plan(const fs::path& file, bool quick, const PlanSettings& settin
         }
         // The protocol by regime (docs/reproduction.md, "The protocol"; docs/sweeps.md, "Regimes"): below a
         // regime's Ad its keys apply, except those the case names itself (base, case, grid or --set; a profile's keys
-        // give way to a regime's). The Ad is the case's
-        // own, before any regime key (none of them may change it).
+        // give way to a regime's). The Ad is the case's own, before any regime key (none of them may change it).
         const double ad = scene::adhesion_parameter(c.config);
         const std::size_t named = c.overrides.size();
         for (const SweepRegime& regime : plan.regimes) {

@@ -2,7 +2,6 @@
 // too (one calibration per reading, the best chosen), from a sweep so that the deposition
 // reproduces a target packing (default: the paper's Table 1 row 1, φ = 0.155, Z = 2.24), and with --verify
 // predict the held-out rows of Table 1 and the cases of Table 3 at the calibrated (E, e) (docs/parameters.md).
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,7 +11,6 @@
 
 #include "adem_version.hpp"
 #include "analysis/calibration.hpp"
-#include "analysis/paper.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "dem/common/check.hpp"
@@ -71,19 +69,8 @@ void run_calibrate(const CalibrateOptions& o) {
     return;
   }
   for (const auto& name : o.readings) workflow::reading(name, "readings");  // names adem knows
-  // --labels: one target per case, the paper's Table 3 row of that label, at the --phi-scale and --z-scale.
-  std::vector<cal::LabelTarget> targets;
   if (!o.labels.empty() && !o.label.empty()) throw InputError("labels", "and --label exclude each other");
-  for (const auto& l : o.labels) {
-    const auto row = std::find_if(analysis::paper::table3.begin(), analysis::paper::table3.end(),
-                                  [&](const auto& r) { return l == r.label; });
-    if (row == analysis::paper::table3.end()) throw InputError("labels", "'" + l + "' is not a case of Table 3 (a-g)");
-    cal::Target t = o.target;
-    t.volume_fraction = row->volume_fraction;
-    t.coordination = row->coordination;
-    targets.push_back({l, t});
-  }
-  if (targets.empty()) targets.push_back({"", o.target});
+  const std::vector<cal::LabelTarget> targets = cal::paper_targets(o.labels, o.target);
   const auto samples = cal::read_sweep(o.sweep, o.label, o.fixed_E, o.fixed_e);
   const std::vector<cal::Choice> choices = cal::calibrate_choices(samples, targets, o.readings);
   const cal::Choice& best = choices.front();

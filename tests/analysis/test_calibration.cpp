@@ -142,16 +142,19 @@ TEST_CASE("read_sweep: summary.json and summary.csv, label filter, fixed values 
     std::ofstream c(dir / "r.csv");
     c << "label,seed,reading,material.youngs_modulus,material.restitution,volume_fraction,coordination_number,"
          "volume_fraction_surface,coordination_number_surface\n"
-      << "a,1,rolling-length-50nm,1e8,0.5,0.16,2.11,0.17,2.13\n";
+      << "a,1,rolling-length-50nm,1e8,0.5,0.16,2.11,0.17,2.13\n"
+      << "a,2,rolling-length-50nm,1e8,0.5,0.15,2.10,,\n";
     std::ofstream j(dir / "r.json");
     j << R"([{"label":"a","seed":1,"material.youngs_modulus":1e8,"material.restitution":0.5,"volume_fraction":0.16,)"
       << R"("coordination_number":2.11,"volume_fraction_surface":0.17,"coordination_number_surface":null}])";
   }
   const auto surface = read_sweep(dir / "r.csv");
-  REQUIRE(surface.size() == 1);
+  REQUIRE(surface.size() == 2);
   CHECK(surface[0].volume_fraction == 0.17);
   CHECK(surface[0].coordination == 2.13);
   CHECK(surface[0].reading == "rolling-length-50nm");
+  CHECK(surface[1].volume_fraction == 0.15);  // an empty surface field: the top reading
+  CHECK(surface[1].coordination == 2.10);
   const auto mixed = read_sweep(dir / "r.json");
   CHECK(mixed[0].volume_fraction == 0.17);
   CHECK(mixed[0].coordination == 2.11);
@@ -285,4 +288,20 @@ TEST_CASE("discrete choices: one calibration per reading, the reachable reading 
   CHECK(far[0].reading == "far");
   CHECK(error_key([&] { calibrate_choices(s, t, {"middle"}); }) == "readings");
   CHECK(error_key([&] { calibrate_choices(grid(0.0, 1), t, {"near"}); }) == "readings");
+}
+
+TEST_CASE("paper targets: Table 3's rows by label at the given scales, an unknown label refused", "[calibration]") {
+  Target scales;
+  scales.phi_scale = 0.02;
+  const auto ac = paper_targets({"a", "c"}, scales);
+  REQUIRE(ac.size() == 2);
+  CHECK(ac[1].label == "c");
+  CHECK(ac[1].target.volume_fraction == adem::analysis::paper::table3[2].volume_fraction);
+  CHECK(ac[1].target.coordination == adem::analysis::paper::table3[2].coordination);
+  CHECK(ac[1].target.phi_scale == 0.02);
+  const auto single = paper_targets({}, scales);
+  REQUIRE(single.size() == 1);
+  CHECK(single[0].label.empty());
+  CHECK(single[0].target.volume_fraction == scales.volume_fraction);
+  CHECK(error_key([] { paper_targets({"a", "h"}, Target{}); }) == "labels");
 }
