@@ -112,6 +112,9 @@ Matrix settings_matrix(bool quick) {
   // The adaptive step between impacts (docs/deposition.md "Integration"): dt0 at every impact, up to 8 dt0 between.
   m.settings.push_back({"adaptive-step", "the adaptive time step, up to 8 dt0 (run.max_step_ratio)",
                         {"run.max_step_ratio=8"}, false});
+  // The pair list patched by sleep, take-off and wake instead of rebuilt (docs/deposition.md "Neighbours").
+  m.settings.push_back({"patch-lists", "sleep, take-off and wake patch the pair list (run.patch_lists)",
+                        {"run.patch_lists=true"}, false});
   return m;
 }
 
@@ -119,13 +122,13 @@ namespace {
 
 // The rows the rebounding and the dense scene run: the sticking matrix's own (one definition, so that the combined
 // front compares like with like) that change the collision itself (the time step, the reduced stiffness), the
-// sleep, skin and flight settings that were cheaper than the defaults in the sticking scene, sleep-time*2 and the
-// adaptive step.
+// sleep, skin and flight settings that were cheaper than the defaults in the sticking scene, sleep-time*2, the
+// adaptive step and the patched pair list.
 std::vector<Setting> shared_rows(bool quick) {
   std::vector<std::string> names = {"default", "dt*2", "stiffness/10"};
   if (!quick)
     names = {"default", "dt*1.5", "dt*2", "stiffness/10", "no-flight", "sleep-energy*10", "sleep-time*0.5",
-             "sleep-time*2", "skin*0.5", "adaptive-step"};
+             "sleep-time*2", "skin*0.5", "adaptive-step", "patch-lists"};
   std::vector<Setting> rows;
   const Matrix sticking = settings_matrix(false);
   for (const auto& name : names)

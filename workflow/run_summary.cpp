@@ -111,6 +111,7 @@ nlohmann::json run_summary(const scene::Deposition& dep, double wall_time_s, con
                {"contact_evaluations", st.contact_evaluations},
                {"pair_checks", st.pair_checks},
                {"list_builds", st.list_builds},
+               {"list_patches", dep.list_patches()},  // (run.patch_lists; counted from the resume)
                {"sleeps", st.sleeps},
                {"wake_ups", st.wake_ups},
                {"wake_ups_by", {{"contact_made", ws.by_contact_made},

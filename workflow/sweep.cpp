@@ -464,6 +464,7 @@ void apply_paper_protocol(scene::SceneConfig& cfg) {
   const double ad = scene::adhesion_parameter(cfg);
   cfg.deposition.mode = ad < paper_stream_below_ad ? "stream" : "sequential";
   cfg.run.max_step_ratio = ad < paper_adaptive_below_ad ? paper_max_step_ratio : 1.0;
+  cfg.run.patch_lists = ad < paper_adaptive_below_ad;
 }
 
 }  // namespace adem::workflow

@@ -37,16 +37,18 @@
 namespace adem::workflow {
 
 // The protocol of the paper's figures by regime (docs/reproduction.md, "The protocol"): a stream release below
-// paper_stream_below_ad, the sequential one above; below paper_adaptive_below_ad the adaptive time step up to
-// paper_max_step_ratio·dt0 (docs/deposition.md, "Integration"; where it pays: docs/benchmarks.md, "The adaptive step
-// above the corner"). The figure plans (validation/plans/phi-u-omega.toml, table3.toml) carry it as [plan]
+// paper_stream_below_ad, the sequential one above; below paper_adaptive_below_ad (the random-close corner) the
+// adaptive time step up to paper_max_step_ratio·dt0 and the pair list patched by sleep and wake (docs/deposition.md,
+// "Integration", "Neighbours"; where they pay: docs/benchmarks.md, "The adaptive step above the corner", "Patching
+// the pair list"). The figure plans (validation/plans/phi-u-omega.toml, table3.toml) carry it as [plan]
 // stream_below_ad and a [[regime]] (tests/workflow/test_protocol.cpp holds them to these values); the validation
 // cases that compare with the paper apply it with apply_paper_protocol.
 inline constexpr double paper_stream_below_ad = 0.3;
 inline constexpr double paper_adaptive_below_ad = 0.01;
 inline constexpr double paper_max_step_ratio = 8.0;
 
-// The protocol above applied to an unresolved scene by its Ad (the release mode and the step ratio set).
+// The protocol above applied to an unresolved scene by its Ad (the release mode, the step ratio and the list patches
+// set).
 void apply_paper_protocol(scene::SceneConfig& cfg);
 
 // A regime of the plan: keys for the cases below an Ad ([[regime]]; [plan] stream_below_ad is one).

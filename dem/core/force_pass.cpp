@@ -41,6 +41,7 @@ void ForcePass::reset(std::size_t particles) {
   kick_ahead_.assign(particles, Vec3::Zero());
   speed_.assign(particles, 0.0);
   x_at_build_.assign(particles, Vec3::Zero());
+  joining_.assign(particles, 0);
 }
 
 void ForcePass::build(const ParticleStore& p, std::vector<std::uint32_t>& active, CellGrid& grid,
@@ -74,6 +75,52 @@ void ForcePass::build_all(const ParticleStore& p, std::vector<std::uint32_t>& ac
     }
     x_at_build_[i] = p.x[i];
   }
+}
+
+void ForcePass::left_active(const ParticleStore& p) {
+  // Every entry is listed from an active particle, so an entry whose i is not active now has just left.
+  std::size_t kept = 0;
+  for (PairEntry e : pairs_) {
+    if (p.state[e.i] == State::flying || p.state[e.j] == State::flying) continue;
+    if (p.state[e.i] != State::active) {
+      if (p.state[e.j] != State::active) continue;  // two sleepers: not evaluated
+      std::swap(e.i, e.j);                          // from the active partner (the history is keyed by the pair)
+    }
+    pairs_[kept++] = e;
+  }
+  pairs_.resize(kept);
+}
+
+void ForcePass::woke(const ParticleStore& p, const std::vector<std::uint32_t>& woken, const CellGrid& grid,
+                     const PeriodicBox& box) {
+  if (woken.empty()) return;
+  for (std::uint32_t j : woken) joining_[j] = 1;
+  // The pairs of the woken listed already: from an active particle that listed them while they slept.
+  present_.clear();
+  for (const PairEntry& e : pairs_)
+    if (joining_[e.j]) present_.push_back(pair_key(e.i, e.j));
+  std::sort(present_.begin(), present_.end());
+  for (std::uint32_t j : woken) {
+    const Vec3 xj = p.x[j];
+    grid.for_each_near(xj, [&](std::uint32_t k) {
+      if (k == j || (joining_[k] && k < j)) return;  // a pair of two woken: once, from the smaller index
+      const bool old_active = p.state[k] == State::active && !joining_[k];
+      if (!old_active && p.state[k] != State::sleeping && !joining_[k]) return;
+      // The Verlet bound: until the next build j moves less than skin/2 from here and an active k less than skin/2
+      // from where it was binned (x_at_build_), a sleeper not at all; a pair farther apart than reach + skin over
+      // those positions cannot come within reach. The grid holds the active at x_at_build_ and the rest where
+      // they lie, so the block around j finds every k closer than a cell.
+      const Vec3 xk = old_active ? x_at_build_[k] : p.x[k];
+      const double c = p.radius[j] + p.radius[k] + range_ + skin_;
+      if (box.min_image(xk - xj).squaredNorm() >= c * c) return;
+      const std::uint64_t key = pair_key(j, k);
+      if (old_active && std::binary_search(present_.begin(), present_.end(), key)) return;
+      auto it = table_.pairs.find(key);
+      pairs_.push_back({j, k, it == table_.pairs.end() ? nullptr : &it->second});
+    });
+    x_at_build_[j] = xj;
+  }
+  for (std::uint32_t j : woken) joining_[j] = 0;
 }
 
 template <bool General>

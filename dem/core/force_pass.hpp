@@ -6,9 +6,10 @@
 //
 // Per step (velocity Verlet, integrator.hpp), for the active particles:
 //   F_i = m_i g (or the particle's external load) + Σ_contacts F_contact,   T_i = Σ_contacts T_contact,
-// with every contact evaluated once, from the pair list. A pair of two active particles is listed from its smaller
-// index; a pair with a sleeping partner from the active one. Sleeping particles receive no force (they do not
-// move) and contacts between two sleepers are not evaluated. The contact table keeps each pair's history as seen
+// with every contact evaluated once, from the pair list. A build lists a pair of two active particles from its
+// smaller index, a pair with a sleeping partner from the active one (a patched list, below, from either active
+// side). Sleeping particles receive no force (they do not move) and contacts between two sleepers are not
+// evaluated. The contact table keeps each pair's history as seen
 // from its smaller index; a pair listed from its larger index (an active particle over a sleeping one with a
 // smaller index) sees the history from the other side (contact::seen_from_other_side).
 //
@@ -118,6 +119,22 @@ class ForcePass {
   // Every pair of an active particle with an active or sleeping one, whatever their distance, by the same rule
   // (beds of a few particles; no grid).
   void build_all(const ParticleStore& p, std::vector<std::uint32_t>& active);
+  // The list patched instead of rebuilt when the active set changed by sleep, take-off and wake (run.patch_lists;
+  // docs/deposition.md, "Neighbours"). It stays what build() makes of it, up to its order: every pair of an active
+  // particle with a landed one that was within reach + skin when the active one joined or the list was built,
+  // listed once, from an active side.
+  //   left_active: the particles that fell asleep or took off (their state already sleeping or flying) leave the
+  //     active side: a sleeper's pair with an active partner is listed from the partner, a pair of two sleepers
+  //     is dropped (not evaluated), and so is every pair of a flight (flights are not listed).
+  //   woke: the woken (their state already active) join with every pair within reach + skin of where they are that
+  //     is not listed yet (an active partner counted where it was binned at the build, from which it moves less
+  //     than skin/2 before the next; sleepers must be binned where they lie, as after Deposition's sleep).
+  // Each is one pass over the list (and woke a scan of the cells around each woken particle), cheaper than a build
+  // (a scan of the cells around every active particle) where particles fall asleep and wake every few steps; the
+  // forces are summed in the patched list's order, not a build's, so the bits differ.
+  void left_active(const ParticleStore& p);
+  void woke(const ParticleStore& p, const std::vector<std::uint32_t>& woken, const CellGrid& grid,
+            const PeriodicBox& box);
   // An active particle moved by more than half the skin since the list was built.
   bool stale(const ParticleStore& p, const std::vector<std::uint32_t>& active, const PeriodicBox& box) const {
     const double lim2 = 0.25 * skin_ * skin_;
@@ -196,7 +213,9 @@ class ForcePass {
   std::vector<PairEntry> pairs_;
   std::vector<std::uint32_t> count_;  // contacts of each active particle in the last evaluation
   std::vector<Vec3> kick_ahead_;      // F·dt/(2m) of the last forces: the dashpots' end-of-step velocity
-  std::vector<Vec3> x_at_build_;      // each active particle's position when the list was built
+  std::vector<Vec3> x_at_build_;      // each active particle's position when the list was built (or it joined)
+  std::vector<char> joining_;         // scratch of woke(): the particles joining the active side
+  std::vector<std::uint64_t> present_;  // scratch of woke(): their pairs listed already
   std::vector<double> speed_;         // |v| of each active particle this pass (when PassStep::horizon > 0)
   ForceEvents events_;                // the last evaluation's (its buffers reused: no allocation per step)
   int threads_ = 1;

@@ -77,9 +77,10 @@ void SleepWake::fall_asleep(Population& pop, const std::vector<std::uint32_t>& a
   if (!asleep.empty()) pop.prune_active();
 }
 
-void SleepWake::wake(Population& pop, std::vector<std::pair<std::uint32_t, WakeCause>>& wake, EnergyLedger& ledger,
-                     const Vec3& gravity, RunStats& stats) {
-  if (wake.empty()) return;
+const std::vector<std::uint32_t>& SleepWake::wake(Population& pop, std::vector<std::pair<std::uint32_t, WakeCause>>& wake,
+                                                  EnergyLedger& ledger, const Vec3& gravity, RunStats& stats) {
+  woken_now_.clear();
+  if (wake.empty()) return woken_now_;
   ParticleStore& p = pop.p;
   std::sort(wake.begin(), wake.end());  // by particle, then cause: the first of a particle's causes
   for (const auto& [i, why] : wake) {
@@ -96,9 +97,11 @@ void SleepWake::wake(Population& pop, std::vector<std::pair<std::uint32_t, WakeC
     p.t[i] = Vec3::Zero();
     ledger.clear(i);
     pop.activate(i);
+    woken_now_.push_back(i);
     ++stats.wake_ups;
   }
   wake.clear();
+  return woken_now_;
 }
 
 }  // namespace adem::core

@@ -62,9 +62,9 @@ class SleepWake {
   void fall_asleep(Population& pop, const std::vector<std::uint32_t>& asleep, const PeriodicBox& box,
                    EnergyLedger& ledger, RunStats& stats);
   // Wakes the sleepers the force pass named, each by the first of its causes (WakeCause's order); `wake` is
-  // consumed.
-  void wake(Population& pop, std::vector<std::pair<std::uint32_t, WakeCause>>& wake, EnergyLedger& ledger,
-            const Vec3& gravity, RunStats& stats);
+  // consumed. Returns the particles it woke, ascending (valid until the next call).
+  const std::vector<std::uint32_t>& wake(Population& pop, std::vector<std::pair<std::uint32_t, WakeCause>>& wake,
+                                         EnergyLedger& ledger, const Vec3& gravity, RunStats& stats);
 
   const WakeStats& stats() const { return stats_; }
   // Checkpointed state: the statistics and, per particle, where it was last woken and whether it has slept since.
@@ -79,6 +79,7 @@ class SleepWake {
   WakeStats stats_;
   std::vector<Vec3> wake_x_;  // where each particle was last woken
   std::vector<char> woken_;   // woken since it last slept (its next sleep is counted in stats_)
+  std::vector<std::uint32_t> woken_now_;  // what the last wake() woke
 };
 
 }  // namespace adem::core

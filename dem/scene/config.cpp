@@ -67,6 +67,8 @@ std::vector<Key> keys(SceneConfig& c) {
       {"run.sleep_periods", &r.sleep_periods, "automatic quiet time, in slowest ringing periods (0, 100]"},
       {"run.wake_force_fraction", &r.wake_force_fraction, "force change (x F_C) that wakes a sleeper"},
       {"run.skin", &r.skin, "neighbour-list skin [r_p]"},
+      {"run.patch_lists", &r.patch_lists,
+       "sleep and wake patch the pair list instead of rebuilding it (the same physics, other bits; docs/deposition.md)"},
       {"run.checkpoint_interval", &r.checkpoint_interval, "wall seconds between checkpoints; 0 = none"},
       {"run.max_overlap", &r.max_overlap, "blow-up guard: largest overlap [r_p]"},
       {"run.energy_budget", &r.energy_budget, "account the energy budget: summary.json energy (costs ~30 % run time; docs/deposition.md)"},
@@ -322,6 +324,7 @@ std::string scene_identity(const SceneConfig& cfg) {
   j["run"].erase("threads");     // the same bits on any number
   // A fixed step (the default) is the scene every record before the adaptive step described: its identity stays.
   if (cfg.run.max_step_ratio == 1.0) j["run"].erase("max_step_ratio");
+  if (!cfg.run.patch_lists) j["run"].erase("patch_lists");  // (likewise: the rebuilt list of every earlier record)
   return j.dump();
 }
 

@@ -387,9 +387,35 @@ void Deposition::settle(std::vector<std::pair<std::uint32_t, core::WakeCause>>& 
   }
   quiet_all_ = all_quiet ? quiet_all_ + dt_ : 0.0;
   // (each room is called only when it has something to do: most steps of a settling packing change nothing)
-  if (!asleep.empty()) sleep_.fall_asleep(pop_, asleep, box_, ledger_, stats_);
-  for (std::uint32_t i : off) flights_.maybe_take_off(pop_, i, 0, time_);  // (off: touching nothing)
-  if (!wake.empty()) sleep_.wake(pop_, wake, ledger_, g_vec_, stats_);
+  // With run.patch_lists a change of the active set by sleep, take-off and wake patches the pair list (ForcePass::
+  // left_active, woke) instead of marking it stale; a sleeper is re-binned where it came to rest, which the patch
+  // of a later wake reads. (A take-off needs no reschedule of the other flights: its own schedule ends it before it
+  // could reach one, and its landing rebuilds the list and reschedules them all.)
+  const bool patch = cfg_.run.patch_lists;
+  if (!asleep.empty() || !off.empty()) {
+    const bool current = !pop_.lists_stale;
+    const std::size_t flying = flights_.singles();
+    if (!asleep.empty()) {
+      sleep_.fall_asleep(pop_, asleep, box_, ledger_, stats_);
+      if (patch)
+        for (std::uint32_t i : asleep) pop_.grid.move(i, p.x[i]);
+    }
+    for (std::uint32_t i : off) flights_.maybe_take_off(pop_, i, 0, time_);  // (off: touching nothing)
+    if (patch && current && (!asleep.empty() || flights_.singles() != flying)) {
+      pass_.left_active(p);
+      pop_.lists_stale = false;
+      ++list_patches_;
+    }
+  }
+  if (!wake.empty()) {
+    const bool current = !pop_.lists_stale;
+    const std::vector<std::uint32_t>& woken = sleep_.wake(pop_, wake, ledger_, g_vec_, stats_);
+    if (patch && current && !woken.empty()) {
+      pass_.woke(p, woken, pop_.grid, box_);
+      pop_.lists_stale = false;
+      ++list_patches_;
+    }
+  }
   if (!flights_.none()) flights_.land_due(pop_, pass_, ledger_, stats_, time_);
   if (flights_.rigid_look_due(stats_.steps)) flights_.try_rigid(pop_, pass_, ledger_, stats_, time_, stats_.steps);
 }

@@ -78,6 +78,8 @@ class Deposition {
   const core::SleepRule& sleep_rule() const { return sleep_.rule(); }
   // Force passes whose pair loop ran on run.threads threads (since this object was made).
   std::int64_t threaded_passes() const { return pass_.threaded_passes(); }
+  // Pair-list patches instead of builds (run.patch_lists; since construction or the resume: not checkpointed).
+  std::int64_t list_patches() const { return list_patches_; }
   // Every contact of the packing (pairs in contact or in a JKR neck, floor contacts), evaluated now with dt = 0,
   // in a canonical order (i ascending, then j; floor first).
   std::vector<OutputContact> contacts() const { return pass_.contacts(pop_.p, box_); }
@@ -137,6 +139,7 @@ class Deposition {
   bool converged_ = false;
   Stop stopped_by_ = Stop::at_rest;
   RunStats stats_;
+  std::int64_t list_patches_ = 0;
 };
 
 }  // namespace adem::scene

@@ -75,8 +75,11 @@ TEST_CASE("a run resumed from a checkpoint ends bit-identical to an uninterrupte
   std::filesystem::create_directories(dir);
   const auto ckpt = dir / "checkpoint.bin";
   SceneConfig cfg = small_scene(25, 5);
-  cfg.run.max_step_ratio = GENERATE(1.0, 4.0);  // the adaptive step restarts from dt0 at every release boundary
-  CAPTURE(cfg.run.max_step_ratio);
+  // The adaptive step restarts from dt0 at every release boundary, and a patched pair list is rebuilt there.
+  const int variant = GENERATE(0, 1, 2);
+  cfg.run.max_step_ratio = variant == 1 ? 4.0 : 1.0;
+  cfg.run.patch_lists = variant == 2;
+  CAPTURE(cfg.run.max_step_ratio, cfg.run.patch_lists);
   Deposition full(cfg);
   full.run();
   // Interrupted run: stop it at the checkpoint taken at the 12th release by throwing from the callback.
@@ -527,4 +530,29 @@ TEST_CASE("run.max_step_ratio outside 1..64, or with a lid, is refused", "[depos
   CHECK(key_of(std::nan(""), 0.0) == "run.max_step_ratio");
   CHECK(key_of(4.0, 20.0 * 5e-5) == "run.max_step_ratio");
   CHECK(key_of(1.0, 20.0 * 5e-5) == "no error");
+}
+
+// run.patch_lists (docs/deposition.md, "Neighbours"): with weak adhesion, r_p = 50 um, ω = 0.1 mJ/m² (F_C ≈ mg), a
+// stream at 2 m/s, particles fall asleep, wake and take off while others move, and those changes patch the list.
+// The run comes to rest above the floor, repeats to the bit, and differs from the rebuilt run's bits (the forces
+// are summed in another order). (How many builds the patches save depends on what else triggers them: motion
+// beyond skin/2 and landings dominate a bed of a few dozen, the sleep-wake churn one of a thousand;
+// docs/benchmarks.md.)
+TEST_CASE("patched pair lists: a creeping corner stream comes to rest, repeatably", "[deposition][pairlist]") {
+  SceneConfig c = stream_50um(25, 10, 4);
+  c.material.work_of_adhesion = 1e-4;
+  c.deposition.velocity = 2.0;
+  SceneConfig patched = c;
+  patched.run.patch_lists = true;
+  resolve(c);
+  resolve(patched);
+  Deposition rebuilt(c), a(patched), b(patched);
+  REQUIRE(rebuilt.run());
+  REQUIRE(a.run());
+  REQUIRE(b.run());
+  CHECK(same_state(a, b));
+  CHECK_FALSE(same_state(a, rebuilt));
+  CHECK(rebuilt.list_patches() == 0);
+  CHECK(a.list_patches() > 100);
+  for (std::size_t i = 0; i < a.particles().size(); ++i) CHECK(a.particles().x[i].z() > 0.0);
 }

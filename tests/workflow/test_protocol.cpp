@@ -22,7 +22,7 @@ scene::SceneConfig at_ad(double ad) {
 
 }  // namespace
 
-TEST_CASE("the paper's protocol: stream below Ad = 0.3, the adaptive step below 0.01", "[workflow][protocol]") {
+TEST_CASE("the paper's protocol: stream below Ad = 0.3, the adaptive step and the list patches below 0.01", "[workflow][protocol]") {
   struct Side {
     double ad;
     const char* mode;
@@ -33,11 +33,13 @@ TEST_CASE("the paper's protocol: stream below Ad = 0.3, the adaptive step below 
     scene::SceneConfig c = at_ad(s.ad);
     c.deposition.mode = "stream";  // what the protocol replaces either way
     c.run.max_step_ratio = 3.0;
+    c.run.patch_lists = s.ad > 0.1;  // (the protocol sets it either way)
     apply_paper_protocol(c);
     INFO("Ad = " << s.ad);
     CHECK_THAT(scene::adhesion_parameter(c), Catch::Matchers::WithinRel(s.ad, 1e-12));
     CHECK(c.deposition.mode == s.mode);
     CHECK(c.run.max_step_ratio == s.ratio);
+    CHECK(c.run.patch_lists == (s.ratio > 1.0));  // the list patches with the adaptive step, in the corner
   }
 }
 
@@ -53,6 +55,7 @@ TEST_CASE("the figure plans expand to the paper's protocol at every case", "[wor
         INFO(plan << (quick ? " (quick)" : "") << " case " << c.index << ", Ad " << scene::adhesion_parameter(c.config));
         CHECK(c.config.deposition.mode == expected.deposition.mode);
         CHECK(c.config.run.max_step_ratio == expected.run.max_step_ratio);
+        CHECK(c.config.run.patch_lists == expected.run.patch_lists);
         stream += c.config.deposition.mode == "stream";
         adaptive += c.config.run.max_step_ratio > 1.0;
       }
