@@ -103,9 +103,9 @@ void ForcePass::woke(const ParticleStore& p, const std::vector<std::uint32_t>& w
   for (std::uint32_t j : woken) {
     const Vec3 xj = p.x[j];
     grid.for_each_near(xj, [&](std::uint32_t k) {
+      // (the grid holds only landed particles: k is active from before, woken now, or asleep)
       if (k == j || (joining_[k] && k < j)) return;  // a pair of two woken: once, from the smaller index
       const bool old_active = p.state[k] == State::active && !joining_[k];
-      if (!old_active && p.state[k] != State::sleeping && !joining_[k]) return;
       // The Verlet bound: until the next build j moves less than skin/2 from here and an active k less than skin/2
       // from where it was binned (x_at_build_), a sleeper not at all; a pair farther apart than reach + skin over
       // those positions cannot come within reach. The grid holds the active at x_at_build_ and the rest where

@@ -68,7 +68,8 @@ std::vector<Key> keys(SceneConfig& c) {
       {"run.wake_force_fraction", &r.wake_force_fraction, "force change (x F_C) that wakes a sleeper"},
       {"run.skin", &r.skin, "neighbour-list skin [r_p]"},
       {"run.patch_lists", &r.patch_lists,
-       "sleep and wake patch the pair list instead of rebuilding it (the same physics, other bits; docs/deposition.md)"},
+       "sleep, take-off and wake patch the pair list instead of rebuilding it (the same physics, other bits; "
+       "docs/deposition.md)"},
       {"run.checkpoint_interval", &r.checkpoint_interval, "wall seconds between checkpoints; 0 = none"},
       {"run.max_overlap", &r.max_overlap, "blow-up guard: largest overlap [r_p]"},
       {"run.energy_budget", &r.energy_budget, "account the energy budget: summary.json energy (costs ~30 % run time; docs/deposition.md)"},

@@ -42,7 +42,7 @@ struct RunParams {
   double sleep_periods = 1.0;         // the automatic quiet time, in slowest ringing periods (2 before 2026-12-19)
   double wake_force_fraction = 0.2;   // a sleeper wakes when a contact force on it changes by this × F_C
   double skin = 0.05;                 // neighbour-list skin, in units of r_p (0.1 before 2026-12-19)
-  bool patch_lists = false;           // sleep and wake patch the pair list instead of rebuilding it
+  bool patch_lists = false;           // sleep, take-off and wake patch the pair list instead of rebuilding it
   double checkpoint_interval = 0.0;   // wall-clock seconds between checkpoints; 0 -> none
   double max_overlap = 0.5;           // blow-up guard: overlap above this × r_p stops the run
   double stiffness_reduction = 1.0;   // k: run E/k with the compensations of contact::reduce_stiffness (1 = off)
